@@ -69,6 +69,12 @@ def test_non_associative_power_and_comparison(src):
     assert "expected" in e.value.message
 
 
+def test_power_error_names_non_associativity():
+    with pytest.raises(BraidlangError) as e:
+        parse("Print(2^3^2);")
+    assert "not associative" in e.value.message and e.value.column == 10
+
+
 def test_statements_and_spans():
     prog = parse("x := 1;\nif x = 1 then\n  y := [1..3];;\nelif x = 2 then y := 2; else y := 3; fi;\n"
                  "for i in y do continue; od;\nwhile false do break; od;\nrepeat x := x + 1; until x > 3;\n"

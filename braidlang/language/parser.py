@@ -609,6 +609,8 @@ def _hint(source: str, tok: Token) -> str:
         return ""
     if tok.type == "EQUAL" and pos > 0 and source[pos - 1] == "=":
         return "write = to compare and := to assign"
+    if tok.value == "^":
+        return "'^' is not associative, as in GAP: write (a^b)^c or a^(b^c)"
     return ""
 
 
