@@ -29,6 +29,7 @@ from .homotopy import Pile
 from .motion import Motion, normalize_config
 from .presentation import Generator, Presentation
 from .progress import progress
+from .subdivision_map import extended_subdivision, reduction
 from .words import Word
 
 
@@ -38,7 +39,7 @@ class BraidGroupError(ValueError):
 
 def braid_group(graph: Graph, n: int, discrete: bool = False, method: str = "kurlin", *,
                 base: Iterable | None = None, order: Sequence[int] | None = None,
-                simplify_factors: bool = True) -> Presentation:
+                simplify_factors: bool = True, reduce_subdivision: bool = True) -> Presentation:
     """A presentation of ``B_n(G)`` whose generators are loops of robots.
 
     ``order`` is the construction order the engine follows (edge indices of
@@ -47,6 +48,12 @@ def braid_group(graph: Graph, n: int, discrete: bool = False, method: str = "kur
     ``simplify_factors`` Tietze-simplifies every subproblem before it is used
     in a bigger one (faster, same group; the top level is left as the
     propositions give it).
+    ``reduce_subdivision`` (default True): when the graph computed on is
+    sufficiently subdivided and has chains longer than ``n`` edges (at a leaf)
+    or ``n + 1`` (elsewhere), the engine runs on the shorter subdivision and
+    the result is carried back to the graph (:mod:`braidlang.subdivision_map`;
+    the trace says so); False computes on the graph itself.  ``method="cube"``
+    never reduces.
 
     >>> from braidlang.families import cycle
     >>> B = braid_group(cycle(2), 2)        # subdivided to a 3-cycle first
@@ -66,10 +73,30 @@ def braid_group(graph: Graph, n: int, discrete: bool = False, method: str = "kur
     if method != "kurlin":
         raise BraidGroupError(f"unknown method {method!r}: use 'kurlin' or 'cube'")
     H, order, notes = _prepare(graph, n, discrete, order)
-    E = engine_for(H, order) if simplify_factors else Engine(H, order, simplify_factors=False)
     ubase = normalize_config(H, base) if base is not None else None
     if ubase is not None and len(ubase) != n:
         raise BraidGroupError(f"the base configuration has {len(ubase)} robots, not {n}")
+    smap = reduction(H, n) if reduce_subdivision else None
+    if smap is None:
+        return _engine_presentation(H, n, order, ubase, simplify_factors, notes)
+    K = smap.small
+    kbase = smap.psi_config(ubase) if ubase is not None else None
+    P = _engine_presentation(K, n, _order_on(K, order), kbase, simplify_factors, notes)
+    return smap.carry(P, base=ubase)
+
+
+def _order_on(K: Graph, order: Sequence[int] | None) -> list[int] | None:
+    """An order of the parent's edges as an order of K's (by ``K.origin``)."""
+    if order is None:
+        return None
+    rank = {f: i for i, f in enumerate(order)}
+    return sorted(range(K.num_edges), key=lambda j: (rank[K.origin[j]], j))
+
+
+def _engine_presentation(H: Graph, n: int, order, ubase, simplify_factors: bool,
+                         notes: list[str]) -> Presentation:
+    """The engine's presentation of pi_1 UD(H, n) at ``ubase`` (indices) or its own base."""
+    E = engine_for(H, order) if simplify_factors else Engine(H, order, simplify_factors=False)
     with progress(f"B_{n}: engine subproblems") as E.bar:
         top = _top(E, n, ubase, notes)
     E.bar = None
@@ -108,7 +135,7 @@ def braid_group(graph: Graph, n: int, discrete: bool = False, method: str = "kur
 
 def pure_braid_group(graph: Graph, n: int, discrete: bool = False, method: str = "kurlin", *,
                      base: Iterable | None = None, order: Sequence[int] | None = None,
-                     simplify_factors: bool = True) -> Presentation:
+                     simplify_factors: bool = True, reduce_subdivision: bool = True) -> Presentation:
     """A presentation of ``P_n(G) = pi_1 OC(G, n)`` (``pi_1 OD(G, n)`` when
     ``discrete``) whose generators are ordered loops: robot i is robot i
     throughout.  ``method="kurlin"`` runs the edge-by-edge engine on the
@@ -121,7 +148,9 @@ def pure_braid_group(graph: Graph, n: int, discrete: bool = False, method: str =
     cycle, a graph with few free vertices): the group is that of the component
     of ``base`` (robot i at ``base[i]``), by default the component the engine
     lists first; the trace says how many components there are
-    (:func:`components` lists them).
+    (:func:`components` lists them).  ``reduce_subdivision`` as for
+    :func:`braid_group` (robots keep their order along a chain, so the same
+    maps carry ordered motions).
 
     >>> from braidlang.families import star
     >>> P = pure_braid_group(star(3), 2)          # P_2 of the triod is Z
@@ -143,13 +172,26 @@ def pure_braid_group(graph: Graph, n: int, discrete: bool = False, method: str =
         raise BraidGroupError(f"unknown method {method!r}: use 'kurlin' or 'cube'")
     H, order, notes = _prepare(graph, n, discrete, order)
     notes[0] = notes[0].replace("B_", "P_").replace("UD", "OD")
-    E = OrderedEngine(H, order, simplify_factors=simplify_factors)
-    obase = None
+    pos = None
     if base is not None:
         pos = normalize_config(H, base, ordered=True)
         if len(pos) != n:
             raise BraidGroupError(f"the base configuration has {len(pos)} robots, not {n}")
-        obase = tuple(enumerate(pos))
+    smap = reduction(H, n) if reduce_subdivision else None
+    if smap is None:
+        return _ordered_presentation(H, n, order, pos, simplify_factors, notes)
+    K = smap.small
+    kpos = smap.psi_config(pos, ordered=True) if pos is not None else None
+    P = _ordered_presentation(K, n, _order_on(K, order), kpos, simplify_factors, notes)
+    return smap.carry(P, base=pos)
+
+
+def _ordered_presentation(H: Graph, n: int, order, pos, simplify_factors: bool,
+                          notes: list[str]) -> Presentation:
+    """The ordered engine's presentation of pi_1 OD(H, n) at ``pos`` (robot i at pos[i])."""
+    from .engine import OrderedEngine
+    E = OrderedEngine(H, order, simplify_factors=simplify_factors)
+    obase = tuple(enumerate(pos)) if pos is not None else None
     with progress(f"P_{n}: engine subproblems") as E.bar:
         top, ncomp = _otop(E, n, obase, notes)
     E.bar = None
@@ -185,9 +227,14 @@ def _prepare(graph: Graph, n: int, discrete: bool, order):
     notes: list[str] = []
     H = graph
     if not discrete and n >= 2 and not graph.is_sufficiently_subdivided(n):
-        H = graph.smallest_subdivision(n)
-        notes.append(f"topological B_{n}: computed on the smallest sufficient subdivision "
-                     f"({H.num_vertices} vertices, {H.num_edges} edges; MATH.md 2)")
+        H, extended = _subdivision(graph, n)
+        if extended:
+            notes.append(f"topological B_{n}: computed on a sufficient subdivision that extends the "
+                         f"one of the graph it was built from ({H.num_vertices} vertices, "
+                         f"{H.num_edges} edges; MATH.md 2), so the engine's memo is reused")
+        else:
+            notes.append(f"topological B_{n}: computed on the smallest sufficient subdivision "
+                         f"({H.num_vertices} vertices, {H.num_edges} edges; MATH.md 2)")
     elif not discrete:
         notes.append(f"topological B_{n}: the graph is already sufficiently subdivided")
     else:
@@ -201,6 +248,38 @@ def _prepare(graph: Graph, n: int, discrete: bool, order):
         raise BraidGroupError(f"UD(G, {n}) is empty: {n} robots need {n} distinct vertices, but the "
                               f"graph has {H.num_vertices}")
     return H, order, notes
+
+
+# recent (graph, n, subdivision) of topological groups: a graph built from one
+# of them by construction steps gets a subdivision extending that one's
+_SUBDIVISIONS: list[tuple[Graph, int, Graph]] = []
+_SUBDIVISIONS_MAX = 8
+
+
+def _subdivision(graph: Graph, n: int) -> tuple[Graph, bool]:
+    """The subdivision to compute the topological group on, and whether it
+    extends a recent one: for ``G.add_edge(...)`` (any construction steps
+    after G's) it is G's subdivision with only the new edges subdivided, when
+    that is sufficient, so that ``engine_for`` reuses G's memo (the smallest
+    subdivision of G + e does not extend G's: new vertices come first);
+    otherwise ``graph.smallest_subdivision(n)``."""
+    for G0, n0, H0 in reversed(_SUBDIVISIONS):
+        if n0 == n and G0 == graph and G0.steps == graph.steps:
+            return H0, False
+    found, extended = None, False
+    for G0, n0, H0 in reversed(_SUBDIVISIONS):
+        k = len(G0.steps)
+        if n0 != n or len(graph.steps) <= k or graph.steps[:k] != G0.steps:
+            continue
+        found = extended_subdivision(G0, H0, graph, n)
+        if found is not None:
+            extended = True
+            break
+    if found is None:
+        found = graph.smallest_subdivision(n)
+    _SUBDIVISIONS.append((graph, n, found))
+    del _SUBDIVISIONS[:-_SUBDIVISIONS_MAX]
+    return found, extended
 
 
 def _ocomponents(E, n: int):
