@@ -22,6 +22,7 @@ cube complex (no collapsing, no Tietze moves), so ``verify`` can compare them.
 from __future__ import annotations
 
 import heapq
+from itertools import permutations
 from typing import Iterable, Sequence
 
 from sympy import Matrix, ZZ, factorint
@@ -239,3 +240,404 @@ def _eliminate_units(rows: list[dict[int, int]], ncols: int
         alive[i] = False
         subst.append((c, {k: -p * v for k, v in r.items() if k != c}))
     return [rows[i] for i in range(len(rows)) if alive[i] and rows[i]], subst
+
+
+# ------------------------------------------------------------------ Morse
+# H_1 without listing the complex.  UD(K_4, 7) on its smallest subdivision has
+# 5.4 million configurations and 84 million squares: any method that touches
+# every cell (the squares modulo a spanning tree above, FirstHomology) is out
+# of reach.  Farley and Sabalka's discrete gradient (Farley-Sabalka, "Discrete
+# Morse theory and graph braid groups", AGT 5 (2005)) pairs almost every cell
+# with a neighbour by one local rule; H_1 is that of the Morse complex on the
+# few unpaired (critical) cells, and the flow along the pairing carries any
+# 1-chain, a generator's loop included, to it.
+
+
+class MorseComplex:
+    """Farley-Sabalka's discrete gradient on ``UD(G, n)`` (``OD`` if ordered).
+
+    Fix a spanning forest T of G, rooted at a vertex of least degree in each
+    component and numbered in depth-first preorder (so a parent comes before
+    its children and each subtree is an interval); e(v) is the edge of T from
+    v to its parent.  In a cell, a vertex v is *blocked* if it is a root or its
+    parent is occupied (a vertex of the cell or an end of one of its edges); an
+    edge is *order-respecting* if it is e(w) for some w and no vertex u of the
+    cell is a sibling of w with u < w.  With v the least unblocked vertex and w
+    the least child end of an order-respecting edge: the cell is *redundant*,
+    paired with the cell one dimension up that has e(v) in place of v, if v
+    exists and comes before w; otherwise *collapsible*, paired with the cell
+    that has w in place of e(w), if w exists; otherwise *critical*.  Loops,
+    multiple edges and edges outside T are never order-respecting.  Ordered
+    cells are paired as their unordered images, each robot keeping its
+    label (the pairing lifts through the covering OD -> UD).
+
+    Cells are tuples of *items* in the numbering of T: a vertex is its
+    preorder rank r >= 0, an edge k is ``~k``; sorted for UD, one per robot
+    for OD.
+
+    >>> from braidlang.families import star
+    >>> X = MorseComplex(star(3), 2)        # UD(triod, 2) is a circle
+    >>> [len(X.critical_cells(k)) for k in range(3)]
+    [1, 1, 0]
+    """
+
+    def __init__(self, graph: Graph, n: int, ordered: bool = False):
+        self.graph, self.n, self.ordered = graph, int(n), bool(ordered)
+        nv = len(graph.vertices)
+        deg = [0] * nv
+        nbrs: list[list[tuple[int, int]]] = [[] for _ in range(nv)]
+        for k, (u, v) in enumerate(graph.ends):
+            deg[u] += 1
+            deg[v] += 1
+            if u != v:
+                nbrs[u].append((v, k))
+                nbrs[v].append((u, k))
+        # depth-first forest: long tree paths from a root of least degree, so
+        # few configurations have every vertex blocked
+        rank = [-1] * nv
+        order: list[int] = []
+        par_v = [-1] * nv
+        tedge = [-1] * nv
+        for s in sorted(range(nv), key=lambda i: (deg[i], i)):
+            if rank[s] >= 0:
+                continue
+            stack = [(s, -1, -1)]
+            while stack:
+                v, p, k = stack.pop()
+                if rank[v] >= 0:
+                    continue
+                rank[v] = len(order)
+                order.append(v)
+                par_v[v], tedge[v] = p, k
+                for w, kk in reversed(nbrs[v]):
+                    if rank[w] < 0:
+                        stack.append((w, v, kk))
+        self.rank, self.vertex_of = rank, order
+        self.par = [rank[par_v[v]] if par_v[v] >= 0 else -1 for v in order]
+        self.tree_edge = [tedge[v] for v in order]
+        self.ends = [(rank[u], rank[v]) for u, v in graph.ends]
+        self.child_end = [-1] * len(graph.ends)  # the child end w of e(w), -1 off T
+        for r, k in enumerate(self.tree_edge):
+            if k >= 0:
+                self.child_end[k] = r
+        self.children: list[list[int]] = [[] for _ in order]
+        for r, p in enumerate(self.par):
+            if p >= 0:
+                self.children[p].append(r)
+        self._crit: dict[int, dict[tuple, int]] = {}
+        self._flow0: dict[tuple, tuple] = {}
+        self._flow1: dict[tuple, dict[int, int]] = {}
+
+    # ------------------------------------------------------------ the pairing
+    def _norm(self, items) -> tuple:
+        return tuple(items) if self.ordered else tuple(sorted(items))
+
+    def match(self, cell: tuple) -> tuple[int, int]:
+        """``(1, i)`` if the cell is redundant (item i is the vertex v that
+        becomes e(v)), ``(-1, i)`` if collapsible (item i is the edge e(w) that
+        becomes w), ``(0, -1)`` if critical."""
+        par, ends, child = self.par, self.ends, self.child_end
+        occ = set()
+        for x in cell:
+            if x >= 0:
+                occ.add(x)
+            else:
+                a, b = ends[~x]
+                occ.add(a)
+                occ.add(b)
+        v = vi = -1
+        for i, x in enumerate(cell):
+            if x >= 0 and (v < 0 or x < v):
+                p = par[x]
+                if p >= 0 and p not in occ:
+                    v, vi = x, i
+        w = wi = -1
+        for i, x in enumerate(cell):
+            if x < 0:
+                c = child[~x]
+                if c >= 0 and (w < 0 or c < w):
+                    p = par[c]
+                    if not any(0 <= y < c and par[y] == p for y in cell):
+                        w, wi = c, i
+        if v >= 0 and (w < 0 or v < w):
+            return 1, vi
+        if w >= 0:
+            return -1, wi
+        return 0, -1
+
+    def partner(self, cell: tuple) -> tuple | None:
+        """The cell paired with ``cell`` (None if critical)."""
+        kind, i = self.match(cell)
+        if kind == 0:
+            return None
+        x = cell[i]
+        y = ~self.tree_edge[x] if kind == 1 else self.child_end[~x]
+        return self._norm(cell[:i] + (y,) + cell[i + 1:])
+
+    def boundary(self, cell: tuple) -> list[tuple[tuple, int]]:
+        """The faces of a cube with signs: edge k is oriented from its stored
+        tail to its head, a face is the cube with one edge replaced by an end
+        (``[x | y->y0] + [y | x->x1] - [x | y->y1] - [y | x->x0]`` for a square)."""
+        ends = self.ends
+        out = []
+        sign = 1
+        for i, x in enumerate(cell):
+            if x < 0:
+                a, b = ends[~x]
+                if a != b:  # a loop's two ends cancel
+                    out.append((self._norm(cell[:i] + (b,) + cell[i + 1:]), sign))
+                    out.append((self._norm(cell[:i] + (a,) + cell[i + 1:]), -sign))
+                sign = -sign
+        return out
+
+    # ------------------------------------------------------- critical cells
+    def critical_cells(self, k: int) -> dict[tuple, int]:
+        """The critical k-cells (k <= 2), numbered."""
+        if k not in self._crit:
+            self._crit[k] = {c: i for i, c in enumerate(self._enumerate(k))}
+        return self._crit[k]
+
+    def _enumerate(self, k: int):
+        n, ends, par, child = self.n, self.ends, self.par, self.child_end
+        if k > n:
+            return
+        m = len(ends)
+
+        def edge_sets(start, chosen, used):
+            if len(chosen) == k:
+                yield tuple(chosen), used
+                return
+            for e in range(start, m):
+                a, b = ends[e]
+                if a in used or b in used:
+                    continue
+                yield from edge_sets(e + 1, chosen + [e], used | {a, b})
+
+        for es, anchors in edge_sets(0, [], frozenset()):
+            for S in self._blocked_sets(anchors, n - k):
+                ok = True
+                for e in es:  # every edge must fail to respect the order
+                    w = child[e]
+                    if w >= 0 and not any(u < w and par[u] == par[w] for u in S):
+                        ok = False
+                        break
+                if not ok:
+                    continue
+                cell = tuple(sorted([~e for e in es] + list(S)))
+                if self.ordered:
+                    yield from permutations(cell)
+                else:
+                    yield cell
+
+    def _blocked_sets(self, anchors: frozenset, size: int):
+        """Sets S of ``size`` vertices outside ``anchors`` each of which is a
+        root or has its parent in S or in ``anchors``: unions of subtrees grown
+        from the roots and from the children of the anchors."""
+        children = self.children
+        seeds = [r for r, p in enumerate(self.par) if p < 0 and r not in anchors]
+        seeds += [c for a in anchors for c in children[a] if c not in anchors]
+
+        def rec(cands: list[int], chosen: list[int], left: int):
+            if left == 0:
+                yield tuple(chosen)
+                return
+            # take c and drop the candidates before it for good: each vertex
+            # becomes a candidate once (when its parent is taken), so every
+            # set is produced once, in the order of its candidates
+            for i, c in enumerate(cands):
+                rest = cands[i + 1:] + [x for x in children[c] if x not in anchors]
+                yield from rec(rest, chosen + [c], left - 1)
+
+        yield from rec(sorted(seeds), [], size)
+
+    # ----------------------------------------------------------------- flows
+    def flow0(self, config: tuple) -> tuple:
+        """The critical 0-cell a configuration (ranks) flows to."""
+        memo = self._flow0
+        path = []
+        c = config
+        while c not in memo:
+            kind, i = self.match(c)
+            if kind == 0:
+                memo[c] = c
+                break
+            path.append(c)
+            v = c[i]
+            c = self._norm(c[:i] + (self.par[v],) + c[i + 1:])
+        target = memo[c]
+        for d in path:
+            memo[d] = target
+        return target
+
+    def flow1(self, cell: tuple) -> dict[int, int]:
+        """The chain of critical 1-cells (by number) a positively oriented
+        1-cell flows to.  Shared dicts: do not modify the result."""
+        memo = self._flow1
+        got = memo.get(cell)
+        if got is not None:
+            return got
+        crit = self.critical_cells(1)
+        stack = [cell]
+        busy = set()
+        while stack:
+            f = stack[-1]
+            if f in memo:
+                stack.pop()
+                continue
+            kind, i = self.match(f)
+            if kind == 0:
+                memo[f] = {crit[f]: 1}
+                stack.pop()
+                continue
+            if kind < 0:
+                memo[f] = _ZERO
+                stack.pop()
+                continue
+            # f is redundant: replace it by the other three sides of its square
+            sq = self._norm(f[:i] + (~self.tree_edge[f[i]],) + f[i + 1:])
+            sides = self.boundary(sq)
+            todo = [g for g, _ in sides if g != f and g not in memo]
+            if todo:
+                if f in busy:
+                    raise ArithmeticError("the discrete gradient has a closed path")  # cannot happen
+                busy.add(f)
+                stack.extend(todo)
+                continue
+            eps = next(s for g, s in sides if g == f)
+            parts = [(g, -eps * s) for g, s in sides if g != f and memo[g]]
+            if not parts:
+                memo[f] = _ZERO
+            elif len(parts) == 1 and parts[0][1] == 1:
+                memo[f] = memo[parts[0][0]]
+            else:
+                acc: dict[int, int] = {}
+                for g, s in parts:
+                    for j, a in memo[g].items():
+                        v = acc.get(j, 0) + s * a
+                        if v:
+                            acc[j] = v
+                        else:
+                            del acc[j]
+                memo[f] = acc if acc else _ZERO
+            stack.pop()
+        return memo[cell]
+
+    def step_cell(self, config: tuple, x: int) -> tuple[tuple, int, tuple]:
+        """``(1-cell, sign, next configuration)`` of the Motion letter x from
+        ``config`` (ranks)."""
+        k = abs(x) - 1
+        a, b = self.ends[k]
+        if x < 0:
+            a, b = b, a
+        i = config.index(a)
+        return (self._norm(config[:i] + (~k,) + config[i + 1:]), 1 if x > 0 else -1,
+                self._norm(config[:i] + (b,) + config[i + 1:]))
+
+    def chain_of_word(self, config: tuple, word) -> dict[int, int]:
+        """The Morse chain (critical 1-cells by number) of a motion's word from
+        ``config`` (ranks)."""
+        acc: dict[int, int] = {}
+        c = config
+        for x in word:
+            cell, s, c = self.step_cell(c, x)
+            for j, a in self.flow1(cell).items():
+                v = acc.get(j, 0) + s * a
+                if v:
+                    acc[j] = v
+                else:
+                    del acc[j]
+        return acc
+
+
+_ZERO: dict[int, int] = {}
+
+
+class MorseHomology:
+    """H_1 of the component of ``base`` from the Morse complex of
+    :class:`MorseComplex`: the critical 1-cells modulo the flowed boundaries of
+    the critical 2-cells, cycles read off a spanning tree of the critical
+    0- and 1-cells.  Only the invariants and whether given loops generate (what
+    :func:`braidlang.verify.verify` needs).
+
+    >>> from braidlang.families import complete_graph
+    >>> MorseHomology(complete_graph(5), 2).invariants
+    [0, 0, 0, 0, 0, 0, 2]
+    """
+
+    def __init__(self, space_or_graph: ConfigurationSpace | Graph, n: int | None = None,
+                 ordered: bool = False, base: Iterable | None = None):
+        from .abelian import abelian_invariants
+        if isinstance(space_or_graph, ConfigurationSpace):
+            space = space_or_graph
+        else:
+            if n is None:
+                raise ValueError("give the number of robots")
+            space = ConfigurationSpace(space_or_graph, n, ordered)
+        self.space = space
+        b = space.base_configuration() if base is None else space.normalize(base)
+        X = self.complex = MorseComplex(space.graph, space.n, space.ordered)
+        self.base = b
+        self._base_r = X._norm(X.rank[v] for v in b)
+        c0 = X.flow0(self._base_r)
+        crit1 = X.critical_cells(1)
+        # the critical 1-cells of the base component and a spanning tree of them
+        adj: dict[tuple, list[tuple[int, tuple]]] = {}
+        for cell, j in crit1.items():
+            i = next(i for i, x in enumerate(cell) if x < 0)
+            t, h = X.ends[~cell[i]]
+            a = X.flow0(X._norm(cell[:i] + (t,) + cell[i + 1:]))
+            z = X.flow0(X._norm(cell[:i] + (h,) + cell[i + 1:]))
+            adj.setdefault(a, []).append((j, z))
+            adj.setdefault(z, []).append((j, a))
+        seen = {c0}
+        queue = [c0]
+        tree = set()
+        comp_cells = set()
+        for c in queue:
+            for j, d in adj.get(c, ()):
+                comp_cells.add(j)
+                if d not in seen:
+                    seen.add(d)
+                    tree.add(j)
+                    queue.append(d)
+        self._column = {j: t for t, j in enumerate(sorted(comp_cells - tree))}
+        self.num_basis = len(self._column)
+        rows = []
+        crit2 = X.critical_cells(2)
+        for sq in crit2:
+            corner = X._norm(X.ends[~x][0] if x < 0 else x for x in sq)
+            if X.flow0(corner) not in seen:
+                continue
+            acc: dict[int, int] = {}
+            for f, s in X.boundary(sq):
+                for j, a in X.flow1(f).items():
+                    v = acc.get(j, 0) + s * a
+                    if v:
+                        acc[j] = v
+                    else:
+                        del acc[j]
+            r = self._coords(acc)
+            if r:
+                rows.append(r)
+        self.rows = rows
+        self.num_critical = (len(seen), len(comp_cells), len(rows))
+        self.invariants: list[int] = abelian_invariants(self.num_basis, rows)
+
+    def _coords(self, chain: dict[int, int]) -> dict[int, int]:
+        col = self._column
+        return {col[j]: a for j, a in chain.items() if j in col}
+
+    def chain_of(self, loop: Motion) -> dict[int, int]:
+        """A loop at the base as a vector in the cycle basis."""
+        if loop.start_idx != self.base or not loop.is_loop:
+            raise MotionError("the motion is not a loop at the base configuration of this component")
+        return self._coords(self.complex.chain_of_word(self._base_r, loop.word))
+
+    def generated_by(self, loops) -> bool:
+        """Whether the classes of the loops generate H_1."""
+        from .abelian import smith_invariants
+        if self.num_basis == 0:
+            return True
+        gens = [self.chain_of(m) for m in loops]
+        inv, free = smith_invariants(self.rows + [g for g in gens if g], self.num_basis)
+        return not inv and free == 0
