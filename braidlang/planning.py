@@ -28,7 +28,8 @@ True
 from __future__ import annotations
 
 import time
-from math import comb
+from collections import deque
+from math import comb, gcd
 from dataclasses import dataclass
 from typing import Iterable, Sequence
 
@@ -550,24 +551,22 @@ def _ordered_component(net: _Net, c: int, R: list[int], S: list[int], T: list[in
         return word + fix
     # a small search first: optimal, and often enough when swaps fail
     found = _ordered_search(net, S, T, min(search_limit, 20000))
-    if found == "undecided" and k <= group_robots:
-        found = _group_word(net, Vc, S, T, group_limit)
-        if found is None:
-            raise PlanningError(_group_message(G, R, where, Nc, k))
-    if found == "undecided" and k > group_robots:
-        # the configuration BFS stores a k-tuple per configuration: bound their total size
-        why = _loop_obstruction(net, Vc, S, T, max(1, 1000 * group_limit // k))
-        if why not in (None, "undecided"):
-            raise PlanningError(f"no motion exists in the component of {where!r}: {why}")
+    why = None
+    if found == "undecided":
+        kind, val = _loop_word(net, Vc, S, T, group_limit, group_robots, R)
+        if kind == "no":
+            raise PlanningError(f"no motion exists in the component of {where!r}: {val}")
+        if kind == "word":
+            return val
+        why = val
     if found == "undecided" and search_limit > 20000:
         found = _ordered_search(net, S, T, search_limit)
     if found is None:
         raise PlanningError(_crowded_message(G, R, where, Nc, k))
     if found == "undecided":
-        raise PlanningError(f"could not find an ordered motion in the component of {where!r}: swaps at "
-                            "an essential vertex did not realise the required permutation (too few free "
-                            f"vertices) and more than {search_limit} configurations would have to be "
-                            "searched to decide whether one exists")
+        raise PlanningError(f"undecided: could not find an ordered motion in the component of {where!r} "
+                            f"({k} robots on {Nc} vertices): {why}; and more than {search_limit} "
+                            "configurations would have to be searched")
     return found
 
 
@@ -1482,3 +1481,536 @@ def _loop_obstruction(net: _Net, Vc: np.ndarray, S: Sequence[int], T: Sequence[i
                     "permutation on some class of robots where an odd one is required")
         v ^= basis[h]
     return None
+
+
+# ---- the constructive decision: 3-cycles (issue 6)
+#
+# The group H of loops at the goal set C (acting on the slots j = "the robot at
+# C[j]") is a subgroup of the product of the symmetric groups of its orbits.  If
+# for an orbit O the 3-cycles of H on O connect O (we find (u v x) for every x
+# of O, fixed u and v), H contains Alt(O): the 3-cycles (u v x) generate it.
+# Then H = {orbit-preserving permutations whose vector of signs on the orbits
+# lies in the GF(2) span of the generators' sign vectors}, which decides
+# membership exactly, and the motion is: parity-fixing generators, then the
+# tokens put in place one by one with the (u v x).  Words stay lazy (nested
+# products, :func:`_expand`) until the end: conjugation chains share subwords.
+
+
+def _pmul(a: tuple, b: tuple) -> tuple:
+    """a then b (as words: the word of a followed by the word of b)."""
+    return tuple(map(b.__getitem__, a))
+
+
+def _pinv(a: Sequence[int]) -> tuple:
+    r = [0] * len(a)
+    for j, x in enumerate(a):
+        r[x] = j
+    return tuple(r)
+
+
+def _cycles_of(p: Sequence[int]) -> list[list[int]]:
+    """The cycles of length >= 2, each listed as j, p[j], p[p[j]], ..."""
+    seen = [False] * len(p)
+    out = []
+    for j in range(len(p)):
+        if not seen[j] and p[j] != j:
+            c = []
+            x = j
+            while not seen[x]:
+                seen[x] = True
+                c.append(x)
+                x = p[x]
+            out.append(c)
+    return out
+
+
+class _Elt:
+    """A loop at the goal set: its slot permutation, lazy word and length."""
+
+    __slots__ = ("perm", "node", "length", "moved")
+
+    def __init__(self, perm: tuple, node, length: int):
+        self.perm, self.node, self.length = perm, node, length
+        self.moved = None
+
+    def movement(self) -> dict[int, int]:
+        if self.moved is None:
+            self.moved = {j: x for j, x in enumerate(self.perm) if x != j}
+        return self.moved
+
+    def inverse(self) -> "_Elt":
+        return _Elt(_pinv(self.perm), _winv(self.node), self.length)
+
+    def then(self, other: "_Elt") -> "_Elt":
+        return _Elt(_pmul(self.perm, other.perm), _wmul(self.node, other.node),
+                    self.length + other.length)
+
+
+def _power(e: _Elt, m: int) -> _Elt:
+    out, sq = None, e
+    while m:  # repeated squaring: the lazy word shares the halves
+        if m & 1:
+            out = sq if out is None else out.then(sq)
+        m >>= 1
+        if m:
+            sq = sq.then(sq)
+    return out
+
+
+def _orbit_labels(k: int, perms: Iterable[Sequence[int]]) -> np.ndarray:
+    """Orbit label of each slot under the group generated by ``perms``."""
+    rows, cols = [np.arange(k)], [np.arange(k)]
+    for p in perms:
+        p = np.asarray(p)
+        moved = np.flatnonzero(p != np.arange(k))
+        rows.append(moved)
+        cols.append(p[moved])
+    r, c = np.concatenate(rows), np.concatenate(cols)
+    M = sp.csr_matrix((np.ones(len(r)), (r, c)), shape=(k, k))
+    return connected_components(M, directed=False)[1]
+
+
+def _sign_vector(p: Sequence[int], label: np.ndarray, bit: dict[int, int]) -> int:
+    """Bit i set iff p is odd on orbit i."""
+    out = 0
+    for c in _cycles_of(p):
+        if len(c) % 2 == 0:
+            out ^= 1 << bit[int(label[c[0]])]
+    return out
+
+
+def _three_cycles(elements: Sequence[_Elt], pairs: int = 250,
+                  max_power: int = 12) -> list[tuple[int, int, int, _Elt]]:
+    """3-cycles (a, b, c, element: a -> b -> c -> a) in the group generated by
+    ``elements``: the elements that are 3-cycles; powers g^m where g has one
+    3-cycle and m (prime to 3) is the lcm of its other cycle lengths; products
+    of two transpositions and commutators [a, b] = a^-1 b^-1 a b of elements
+    whose supports meet in exactly one point (always a 3-cycle), among the
+    ``pairs`` shortest elements."""
+    best: dict[tuple, tuple[int, int, int, _Elt]] = {}
+
+    def add(e: _Elt) -> None:
+        cyc = _cycles_of(e.perm)
+        if len(cyc) != 1 or len(cyc[0]) != 3:
+            return
+        a, b, c = cyc[0]
+        i = min(range(3), key=lambda t: cyc[0][t])
+        key = tuple(cyc[0][i:] + cyc[0][:i])
+        if key not in best or best[key][3].length > e.length:
+            best[key] = (a, b, c, e)
+
+    for e in elements:
+        add(e)
+    short = sorted(elements, key=lambda e: e.length)[:pairs]
+    for e in short:
+        cyc = _cycles_of(e.perm)
+        lens = [len(c) for c in cyc]
+        if lens.count(3) == 1 and len(lens) > 1:
+            m = 1
+            for L in lens:
+                if L != 3:
+                    m = m * L // gcd(m, L)
+            if m % 3 and m <= max_power:
+                add(_power(e, m))
+    masks = [sum(1 << j for j in e.movement()) for e in short]
+    trans = [len(e.movement()) == 2 for e in short]
+    for i in range(len(short)):
+        for j in range(i + 1, len(short)):
+            if (masks[i] & masks[j]).bit_count() == 1:
+                a, b = short[i], short[j]
+                if trans[i] and trans[j]:
+                    add(a.then(b))
+                else:
+                    add(a.inverse().then(b.inverse()).then(a).then(b))
+    return list(best.values())
+
+
+def _conjugate(g: _Elt, c: _Elt) -> _Elt:
+    """c^-1 g c: renames each point p of g's cycles to c(p)."""
+    return _Elt(_pmul(_pmul(_pinv(c.perm), g.perm), c.perm),
+                _wmul(_wmul(_winv(c.node), g.node), c.node), g.length + 2 * c.length)
+
+
+def _base_three_cycles(orbit: Sequence[int], cycles3, conjugators: Sequence[_Elt],
+                       seeds: int = 6):
+    """(u, v, g) with g[x] an element realising the 3-cycle (u v x) for every x
+    of ``orbit`` other than u, v; or None.  Found by a shortest-word search over
+    the third point: conjugating (u v x) by an element c that maps {u, v} to
+    itself gives (u v c(x)) (or its inverse, if c swaps u and v)."""
+    import heapq
+    O = set(orbit)
+    mine = sorted((t for t in cycles3 if t[0] in O), key=lambda t: t[3].length)
+    tried = set()
+    for a, b, c, t in mine:
+        if len(tried) >= seeds:
+            break
+        if (a, b) in tried:
+            continue
+        tried.add((a, b))
+        u, v = a, b
+        best: dict[int, _Elt] = {}
+        heap: list = []
+        for x, y, z, s in mine:  # every known 3-cycle through u and v seeds the search
+            pts = (x, y, z)
+            if u in pts and v in pts:
+                i = pts.index(u)
+                rot = pts[i:] + pts[:i]
+                w = rot[2] if rot[1] == v else rot[1]
+                e = s if rot[1] == v else s.inverse()
+                if w not in best or best[w].length > e.length:
+                    best[w] = e
+                    heapq.heappush(heap, (e.length, w))
+        by_point: dict[int, list[_Elt]] = {}
+        for cj in conjugators:
+            mv = cj.movement()
+            if {mv.get(u, u), mv.get(v, v)} != {u, v}:
+                continue
+            for x in mv:
+                if x in O and x != u and x != v:
+                    by_point.setdefault(x, []).append(cj)
+        done = set()
+        while heap:
+            L, x = heapq.heappop(heap)
+            if x in done:
+                continue
+            done.add(x)
+            gx = best[x]
+            for cj in by_point.get(x, ()):
+                y = cj.perm[x]
+                if y in done:
+                    continue
+                nl = L + 2 * cj.length
+                if y in best and best[y].length <= nl:
+                    continue
+                e = _conjugate(gx, cj)
+                if cj.perm[u] != u:
+                    e = e.inverse()  # c swapped u and v
+                best[y] = e
+                heapq.heappush(heap, (nl, y))
+        if len(done) == len(O) - 2:
+            return u, v, best
+    return None
+
+
+def _place_tokens(dest: list[int], orbit: Sequence[int], u: int, v: int,
+                  g: dict[int, _Elt]) -> list[_Elt]:
+    """Elements, to be applied in order, that move every token of ``orbit`` to
+    its destination (the token at slot s must go to ``dest[s]``; ``dest`` is
+    updated), given g[x] = (u v x): the token for p is taken to u by g[y]
+    (y -> u) and from u to p by g[p]^-1 (u -> p); finished slots are never
+    touched.  u and v come out right by parity (the permutation is even)."""
+    at = {dest[s]: s for s in orbit}  # destination -> slot of the token now
+    out: list[_Elt] = []
+
+    def apply(e: _Elt) -> None:
+        moved = e.movement()
+        old = {s: dest[s] for s in moved}
+        for s, t in moved.items():
+            dest[t] = old[s]
+        for s in moved:
+            at[dest[s]] = s
+        out.append(e)
+
+    for p in orbit:
+        if p in (u, v):
+            continue
+        y = at[p]
+        if y == p:
+            continue
+        if y == u:
+            apply(g[p].inverse())
+        elif y == v:
+            apply(g[p])
+        else:
+            apply(g[y])
+            apply(g[p].inverse())
+    return out
+
+
+def _construct(k: int, elements: Sequence[_Elt], target: tuple, label: np.ndarray,
+               extra_conjugators: Sequence[_Elt] = ()):
+    """Elements of the group generated by ``elements`` whose product is
+    ``target``, or a reason: "orbit" (target moves a slot out of its orbit),
+    "parity" (its sign vector is not in the span), "cover" (no base of
+    3-cycles found for some orbit: the group may be an exceptional one)."""
+    if any(label[j] != label[x] for j, x in enumerate(target)):
+        return "orbit"
+    roots = sorted(set(int(x) for x in label))
+    bit = {r: i for i, r in enumerate(roots)}
+    # (a) parity: a GF(2) combination of the generators, shortest first
+    want = _sign_vector(target, label, bit)
+    chosen: list[_Elt] = []
+    if want:
+        basis: dict[int, tuple[int, int]] = {}  # leading bit -> (vector, mask of elements)
+        order = sorted(range(len(elements)), key=lambda i: elements[i].length)
+
+        def reduce(vec: int, mask: int) -> tuple[int, int]:
+            while vec:
+                h = vec.bit_length() - 1
+                if h not in basis:
+                    break
+                vec ^= basis[h][0]
+                mask ^= basis[h][1]
+            return vec, mask
+
+        found = None
+        for i in order:
+            vec, mask = reduce(_sign_vector(elements[i].perm, label, bit), 1 << i)
+            if vec:
+                basis[vec.bit_length() - 1] = (vec, mask)
+                rest, rmask = reduce(want, 0)
+                if not rest:
+                    found = rmask
+                    break
+        if found is None:
+            return "parity"
+        chosen = [elements[i] for i in range(len(elements)) if found >> i & 1]
+    P = tuple(range(k))
+    for e in chosen:
+        P = _pmul(P, e.perm)
+    R = _pmul(_pinv(P), target)  # left after the parity elements: even on every orbit
+    dest = list(R)
+    plan = list(chosen)
+    moved_orbits = sorted({int(label[j]) for j in range(k) if R[j] != j})
+    if not moved_orbits:
+        return plan
+    cycles3 = _three_cycles(elements)
+    conj = sorted(list(elements) + [t[3] for t in cycles3] + list(extra_conjugators),
+                  key=lambda e: e.length)[:3000]
+    for r in moved_orbits:
+        orbit = [j for j in range(k) if label[j] == r]
+        base = _base_three_cycles(orbit, cycles3, conj)
+        if base is None:
+            return "cover"
+        u, v, g = base
+        plan += _place_tokens(dest, orbit, u, v, g)
+    assert all(dest[j] == j for j in range(k))
+    return plan
+
+
+# ---- local loops: Q * L * Q^-1 with L found in a small region
+
+
+def _short_cycles(net: _Net, Vc: Sequence[int], max_len: int = 6) -> list[list[int]]:
+    """Short cycles of the simple graph (vertices in cyclic order), one per
+    vertex set: for each edge (a, b) a shortest path from a to b avoiding it,
+    if the cycle has at most ``max_len`` vertices."""
+    A = net.A
+    out, seen = [], set()
+    for a in Vc:
+        a = int(a)
+        for b in A.indices[A.indptr[a]:A.indptr[a + 1]].tolist():
+            if b < a:
+                continue
+            par = {a: -1}
+            front = [a]
+            depth = 0
+            while front and b not in par and depth < max_len - 1:
+                nxt = []
+                for x in front:
+                    for y in A.indices[A.indptr[x]:A.indptr[x + 1]].tolist():
+                        if y not in par and not (x == a and y == b):
+                            par[y] = x
+                            nxt.append(y)
+                front = nxt
+                depth += 1
+            if b not in par:
+                continue
+            cyc = [b]
+            while cyc[-1] != a:
+                cyc.append(par[cyc[-1]])
+            key = frozenset(cyc)
+            if len(cyc) >= 3 and key not in seen:
+                seen.add(key)
+                out.append(cyc)
+    return out
+
+
+def _gather(net: _Net, C: Sequence[int], Cset: set[int], holes: Sequence[int],
+            D: Sequence[int]) -> list[int] | None:
+    """An unordered motion from C making the vertices D free: the robots on D
+    go to the nearest other free vertices (minimum-cost matching)."""
+    evict = [d for d in D if d in Cset]
+    if not evict:
+        return []
+    Dset = set(D)
+    spare = [h for h in holes if h not in Dset]
+    if len(spare) < len(evict):
+        return None
+    dist = dijkstra(net.A, directed=True, indices=list(D), unweighted=True, min_only=True)
+    spare.sort(key=lambda h: dist[h])
+    goal = sorted((Cset - set(evict)) | set(spare[:len(evict)]))
+    return _slide_pairs(net, C, _matching(net, C, goal)[0])
+
+
+def _region_loops(net: _Net, C: Sequence[int], slot: dict[int, int], Q: list[int],
+                  region: Sequence[int], max_states: int = 3000, keep: int = 4) -> list[_Elt]:
+    """Loops Q * L * Q^-1 at C, where L is a loop of the robots standing in
+    ``region`` after Q, moving only inside the region (a BFS of their ordered
+    arrangements, at most ``max_states``); 3-cycles and transpositions first."""
+    pos = _run_ordered(net, C, Q)
+    Rset = set(int(x) for x in region)
+    inside = [j for j, p in enumerate(pos) if p in Rset]
+    if not inside or len(inside) == len(Rset):
+        return []
+    A = net.A
+    radj = {v: [w for w in A.indices[A.indptr[v]:A.indptr[v + 1]].tolist() if w in Rset] for v in Rset}
+    start = tuple(pos[j] for j in inside)
+    home = frozenset(start)
+    par = {start: None}
+    queue = deque([start])
+    loops = []
+    while queue and len(par) < max_states:
+        s = queue.popleft()
+        occ = set(s)
+        for i, x in enumerate(s):
+            for y in radj[x]:
+                if y in occ:
+                    continue
+                t = s[:i] + (y,) + s[i + 1:]
+                if t in par:
+                    continue
+                par[t] = s
+                queue.append(t)
+                if frozenset(t) == home:
+                    loops.append(t)
+    if not loops:
+        return []
+
+    def cycle_type(t):
+        where = {p: i for i, p in enumerate(start)}
+        return sorted(len(c) for c in _cycles_of([where[p] for p in t]))
+
+    good = [t for t in loops if cycle_type(t) in ([2], [3])][:keep]
+    others = [t for t in loops if cycle_type(t) not in ([2], [3])][:max(1, keep - len(good))]
+    Qinv = [-x for x in reversed(Q)]
+    out = []
+    for t in good + others:
+        states = [t]
+        while par[states[-1]] is not None:
+            states.append(par[states[-1]])
+        states.reverse()
+        L = []
+        for a, b in zip(states, states[1:]):
+            i = next(i for i in range(len(a)) if a[i] != b[i])
+            L += net.path_letters([a[i], b[i]])
+        word = _reduced(Q + L, Qinv, invert=False)
+        end = _run_ordered(net, C, word)
+        out.append(_Elt(tuple(slot[p] for p in end), ("L", word), len(word)))
+    return out
+
+
+def _local_loops(net: _Net, Vc: np.ndarray, C: Sequence[int], max_cycle: int = 6) -> list[_Elt]:
+    """Loops at C built near every short cycle and every essential vertex:
+    gather j free vertices there (Q, an unordered plan), move the robots of the
+    region (L), undo Q.  On a cycle of length L with j = L - 3 free vertices the
+    robots rotate by a 3-cycle, with j = L - 2 by a transposition; at a vertex of
+    degree >= 3 with two free vertices two neighbours swap.  Cheap (one small
+    BFS per region) and local, so their words are short; they generate a
+    subgroup of the group of loops, often all of it."""
+    k = len(C)
+    Cset = set(C)
+    holes = [int(v) for v in Vc if int(v) not in Cset]
+    m = len(holes)
+    slot = {c: j for j, c in enumerate(C)}
+    regions: list[tuple[list[int], list[int]]] = []
+    for Z in _short_cycles(net, Vc, max_cycle):
+        L = len(Z)
+        for j in sorted({min(m, max(1, L - 3)), L - 2}):
+            if 1 <= j <= m and j < L:
+                regions.append((Z, Z[:j]))
+    A = net.A
+    deg = np.diff(A.indptr)
+    if m >= 2:
+        for v in Vc:
+            v = int(v)
+            if deg[v] < 3:
+                continue
+            nb = A.indices[A.indptr[v]:A.indptr[v + 1]].tolist()[:4]
+            regions.append(([v] + nb, [v, nb[0]]))
+            if m >= 3:
+                ball = [v] + nb
+                for w in nb:
+                    ball += [x for x in A.indices[A.indptr[w]:A.indptr[w + 1]].tolist() if x not in ball]
+                ball = ball[:8]
+                regions.append((ball, [v, nb[0], nb[1]]))
+    out: list[_Elt] = []
+    seen = set()
+    with progress("local loops", total=len(regions)) as bar:
+        for region, D in regions:
+            Q = _gather(net, C, Cset, holes, D)
+            if Q is not None:
+                for e in _region_loops(net, C, slot, Q, region):
+                    if e.perm not in seen and e.movement():
+                        seen.add(e.perm)
+                        out.append(e)
+            bar.advance()
+    return out
+
+
+def _loop_word(net: _Net, Vc: np.ndarray, S: Sequence[int], T: Sequence[int], limit: int,
+               group_robots: int = 32, R: Sequence[int] | None = None):
+    """The ordered motion from S to T by the group of loops at the goal set:
+    ("word", letters), ("no", reason) or ("undecided", reason).
+
+    After an unordered motion W0 to the set T the robots stand permuted; the
+    permutation must be a loop at T.  Local loops (:func:`_local_loops`) are
+    tried first: if their orbits, parities and 3-cycles realise it, done.
+    Otherwise, if there are at most ``limit`` sets of free vertices, the
+    generators of all loops (:func:`_goal_loop_group`, ``chain=False``) give
+    the exact orbits and parity span (a robot outside its orbit or a sign
+    vector outside the span: no motion) and more elements for the
+    construction.  Only if some orbit has no base of 3-cycles (exceptional
+    groups such as Wilson's theta_0, PGL(2, 5) on 6 robots) Schreier-Sims
+    decides, with Minkwitz words, for at most ``group_robots`` robots."""
+    R = list(range(len(S))) if R is None else R
+    C = sorted(T)
+    k = len(C)
+    m = len(Vc) - k
+    W0 = _slide_pairs(net, S, _matching(net, S, T)[0])
+    pos = _run_ordered(net, S, W0)
+    slot = {c: j for j, c in enumerate(C)}
+    robot_at = {p: r for r, p in enumerate(pos)}
+    target = tuple(slot[T[robot_at[c]]] for c in C)
+
+    def word(plan) -> tuple[str, list[int]]:
+        node = None
+        for e in plan:
+            node = _wmul(node, e.node)
+        return "word", _reduced(W0, _expand(node), invert=False)
+
+    if target == tuple(range(k)):
+        return "word", W0
+    local = _local_loops(net, Vc, C)
+    if local:
+        plan = _construct(k, local, target, _orbit_labels(k, (e.perm for e in local)))
+        if isinstance(plan, list):
+            return word(plan)
+    if comb(len(Vc), m) > limit:
+        return "undecided", (f"the loops near essential vertices and short cycles do not realise "
+                             f"the permutation, and the {comb(len(Vc), m)} sets of free vertices are "
+                             f"more than {limit} to compute all loops")
+    group = _goal_loop_group(net, Vc, C, limit, chain=False)
+    pool = [_Elt(p, ("L", w), len(w)) for p, w in group.pool]
+    label = _orbit_labels(k, (e.perm for e in pool))
+    plan = _construct(k, local + pool, target, label)
+    if plan == "orbit":
+        j = next(j for j, x in enumerate(target) if label[j] != label[x])
+        r = R[robot_at[C[j]]]
+        return "no", f"robot {r + 1} can never reach its goal: no loop of robots moves it there"
+    if plan == "parity":
+        return "no", ("the permutation has the wrong parity: every loop of the robots is an even "
+                      "permutation on some class of robots where an odd one is required")
+    if isinstance(plan, list):
+        return word(plan)
+    # an orbit without a base of 3-cycles: decide by Schreier-Sims
+    if k > group_robots:
+        return "undecided", (f"the group of loops has an orbit without 3-cycles found, and {k} robots "
+                             f"are more than {group_robots} for Schreier-Sims")
+    w = _group_word(net, Vc, S, T, limit)
+    if w is None:
+        return "no", ("the permutation is not in the group of loops at the goal positions "
+                      "(computed exactly)")
+    if w == "undecided":
+        return "undecided", "Minkwitz' method did not find words for the group of loops"
+    return "word", w
