@@ -250,21 +250,27 @@ def _walk_split(S: "SplitSub", start: Config, letters: Sequence[int]) -> tuple[W
     ends = S.engine.graph.ends
     x = start
     out: list[int] = []
-    e, depth, chain, bottom = S.e, S.depth, S.chain, S.bottom
-    edepth, vdget = S.edepth, S.vdepth.__getitem__
-    memo = S.memo
+    e, depth, chain = S.e, S.depth, S.chain
+    edepth, vdepth = S.edepth, S.vdepth
     jumps = S.root is not None
+    # the depth of the level that brought x's last vertex, kept up to date as
+    # the robots move (a max over x per letter was a fifth of the walk)
+    dx = max(map(vdepth.__getitem__, x)) if (jumps and x) else -1
     for L in letters:
         f = L - 1 if L > 0 else -L - 1
-        w = None
+        T = S
         if jumps and f != e:
-            d = max(edepth[f], max(map(vdget, x)))
+            d = edepth[f]
+            if dx > d:
+                d = dx
             if d != depth:
-                w = (chain[d] if d >= 0 else bottom).step(x, L)
-        if w is None:
-            w = memo.get((x, L))
+                T = chain[d] if d >= 0 else None
+        if T is None:
+            w = ()  # the bottom of the chain is a point or a segment: trivial steps
+        else:
+            w = T.memo.get((x, L))
             if w is None:
-                w = S.step(x, L)
+                w = T._step(x, L, f)
         for y in w:
             if out and out[-1] == -y:
                 out.pop()
@@ -278,6 +284,12 @@ def _walk_split(S: "SplitSub", start: Config, letters: Sequence[int]) -> tuple[W
             lst.remove(a)
             insort(lst, b)
             x = tuple(lst)
+            if jumps:
+                vb = vdepth[b]
+                if vb >= dx:
+                    dx = vb
+                elif vdepth[a] == dx:
+                    dx = max(map(vdepth.__getitem__, x))
     return tuple(out), x
 
 
@@ -615,7 +627,7 @@ class SplitSub(Sub):
             tinv = inverse_word(t)
             cu, cv = _insert(Y.base, u), _insert(Y.base, v)
             for s in Y.factors:
-                for gw in s.gens:
+                for gw in engine.short_gens(s):
                     wu, _ = self.walk(cu, gw)
                     wv, _ = self.walk(cv, gw)
                     r = reduce_word(wu + t + inverse_word(wv) + tinv)
@@ -669,17 +681,24 @@ class SplitSub(Sub):
         return p
 
     def step(self, x: Config, L: int) -> Word:
-        f = abs(L) - 1
+        f = L - 1 if L > 0 else -L - 1
+        T = self
         if f != self.e and self.root is not None:
             # identity pass-through along the root chain down to the level that
             # added f or the last vertex of x (nothing to memoize here)
             d = max(self.edepth[f], max(map(self.vdepth.__getitem__, x)))
             if d != self.depth:
-                return (self.chain[d] if d >= 0 else self.bottom).step(x, L)
+                if d < 0:
+                    return ()  # the bottom: a point or a segment
+                T = self.chain[d]
+        w = T.memo.get((x, L))
+        if w is None:
+            w = T._step(x, L, f)
+        return w
+
+    def _step(self, x: Config, L: int, f: int) -> Word:
+        """The step word at this level (not memoized yet; no pass-through)."""
         key = (x, L)
-        w = self.memo.get(key)
-        if w is not None:
-            return w
         if f != self.e:
             X = self.vs_of[self._dist(x)]
             ci = self.comp_of[self.engine.graph.ends[f][0]]
@@ -816,6 +835,8 @@ class Engine:
         for i, f in enumerate(self.order):
             self.rank[f] = i
         self.subs: dict = _subs if _subs is not None else {}
+        self._short: dict = {}
+        self.short = False
         self.bar = None  # a progress bar (braidlang.progress) advanced per new subproblem
         self.simplify_factors = simplify_factors
         self.paths = True  # segments as contractible spaces, without recursion
@@ -837,6 +858,21 @@ class Engine:
         if "normal_forms" in self.__dict__:  # motions of the old edges stay valid
             E.__dict__["normal_forms"] = dict(self.__dict__["normal_forms"])
         return E
+
+    def short_gens(self, s) -> list[Word]:
+        """The generators of an edge-space factor in RAAG normal form (MATH.md 6:
+        homotopic valid loops, several times shorter than the nested tree paths)
+        for the cylinder walks, whose cost is their length; cached per factor."""
+        if not self.short:
+            return s.gens
+        key = id(s)
+        got = self._short.get(key)
+        if got is None or got[0] is not s:
+            from .homotopy import Pile
+            G = self.graph
+            got = self._short[key] = (s, [Pile(G).extend(w).normal_form() if len(w) > 8 else w
+                                          for w in s.gens])
+        return got[1]
 
     def components(self, vset: frozenset, eset: frozenset) -> list[tuple[frozenset, frozenset]]:
         g = self.graph
