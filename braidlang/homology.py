@@ -281,7 +281,7 @@ class MorseComplex:
     [1, 1, 0]
     """
 
-    def __init__(self, graph: Graph, n: int, ordered: bool = False):
+    def __init__(self, graph: Graph, n: int, ordered: bool = False, tree: str = "dfs"):
         self.graph, self.n, self.ordered = graph, int(n), bool(ordered)
         nv = len(graph.vertices)
         deg = [0] * nv
@@ -292,26 +292,49 @@ class MorseComplex:
             if u != v:
                 nbrs[u].append((v, k))
                 nbrs[v].append((u, k))
-        # depth-first forest: long tree paths from a root of least degree, so
-        # few configurations have every vertex blocked
-        rank = [-1] * nv
-        order: list[int] = []
+        # the spanning forest T, then its preorder
         par_v = [-1] * nv
         tedge = [-1] * nv
-        for s in sorted(range(nv), key=lambda i: (deg[i], i)):
-            if rank[s] >= 0:
+        seen = [False] * nv
+        roots = []
+        start = sorted(range(nv), key=lambda i: (deg[i], i))
+        for s in start:
+            if seen[s]:
                 continue
-            stack = [(s, -1, -1)]
+            roots.append(s)
+            if tree == "bfs":
+                seen[s] = True
+                queue = [s]
+                for v in queue:
+                    for w, kk in nbrs[v]:
+                        if not seen[w]:
+                            seen[w] = True
+                            par_v[w], tedge[w] = v, kk
+                            queue.append(w)
+            else:
+                stack = [(s, -1, -1)]
+                while stack:
+                    v, p, k = stack.pop()
+                    if seen[v]:
+                        continue
+                    seen[v] = True
+                    par_v[v], tedge[v] = p, k
+                    for w, kk in reversed(nbrs[v]):
+                        if not seen[w]:
+                            stack.append((w, v, kk))
+        kids: list[list[int]] = [[] for _ in range(nv)]
+        for v in range(nv):
+            if par_v[v] >= 0:
+                kids[par_v[v]].append(v)
+        rank = [-1] * nv
+        order: list[int] = []
+        for s in roots:
+            stack = [s]
             while stack:
-                v, p, k = stack.pop()
-                if rank[v] >= 0:
-                    continue
+                v = stack.pop()
                 rank[v] = len(order)
                 order.append(v)
-                par_v[v], tedge[v] = p, k
-                for w, kk in reversed(nbrs[v]):
-                    if rank[w] < 0:
-                        stack.append((w, v, kk))
+                stack.extend(reversed(kids[v]))
         self.rank, self.vertex_of = rank, order
         self.par = [rank[par_v[v]] if par_v[v] >= 0 else -1 for v in order]
         self.tree_edge = [tedge[v] for v in order]
@@ -471,12 +494,21 @@ class MorseComplex:
 
     def flow1(self, cell: tuple) -> dict[int, int]:
         """The chain of critical 1-cells (by number) a positively oriented
-        1-cell flows to.  Shared dicts: do not modify the result."""
+        1-cell flows to.  Shared dicts: do not modify the result.
+
+        A redundant 1-cell f = [k | S] (edge k, its robot's least unblocked
+        vertex v) bounds the square with e(v) = t in place of v, so
+        f = [k | v -> par v] + s ([t | k -> tail] - [t | k -> head]) in
+        homology, s = +1 if v is t's stored tail, else -1; this is
+        :meth:`match` and :meth:`boundary` inlined for 1-cells (the hot loop:
+        half a million cells on UD(W_4, 6))."""
         memo = self._flow1
         got = memo.get(cell)
         if got is not None:
             return got
         crit = self.critical_cells(1)
+        par, ends, child, tedge = self.par, self.ends, self.child_end, self.tree_edge
+        ordered = self.ordered
         stack = [cell]
         busy = set()
         while stack:
@@ -484,38 +516,71 @@ class MorseComplex:
             if f in memo:
                 stack.pop()
                 continue
-            kind, i = self.match(f)
-            if kind == 0:
+            ei = 0  # UD: the edge item is negative, so it sorts first
+            if ordered:
+                while f[ei] >= 0:
+                    ei += 1
+            k = ~f[ei]
+            a, b = ends[k]
+            v = vi = -1
+            for i, x in enumerate(f):
+                if x >= 0:
+                    p = par[x]
+                    if p >= 0 and p != a and p != b and p not in f and (v < 0 or x < v):
+                        v, vi = x, i
+                        if not ordered:
+                            break  # sorted: the first is the least
+            w = child[k]
+            if w >= 0 and (v < 0 or w < v):
+                pw = par[w]
+                for y in f:
+                    if 0 <= y < w and par[y] == pw:
+                        break
+                else:  # e(w) respects the order and comes first: collapsible
+                    memo[f] = _ZERO
+                    stack.pop()
+                    continue
+            if v < 0:
                 memo[f] = {crit[f]: 1}
                 stack.pop()
                 continue
-            if kind < 0:
-                memo[f] = _ZERO
-                stack.pop()
-                continue
-            # f is redundant: replace it by the other three sides of its square
-            sq = self._norm(f[:i] + (~self.tree_edge[f[i]],) + f[i + 1:])
-            sides = self.boundary(sq)
-            todo = [g for g, _ in sides if g != f and g not in memo]
+            t = tedge[v]
+            p = par[v]
+            if ordered:
+                g = f[:vi] + (p,) + f[vi + 1:]
+                h = f[:vi] + (~t,) + f[vi + 1:]
+                if a != b:
+                    ga = h[:ei] + (a,) + h[ei + 1:]
+                    gb = h[:ei] + (b,) + h[ei + 1:]
+            else:
+                rest = f[1:vi] + f[vi + 1:]
+                g = (~k,) + tuple(sorted(rest + (p,)))
+                if a != b:
+                    ga = (~t,) + tuple(sorted(rest + (a,)))
+                    gb = (~t,) + tuple(sorted(rest + (b,)))
+            sides = [(g, 1)]
+            if a != b:  # a loop's two sides cancel
+                sg = 1 if ends[t][0] == v else -1
+                sides += [(ga, sg), (gb, -sg)]
+            todo = [c for c, _ in sides if c not in memo]
             if todo:
                 if f in busy:
                     raise ArithmeticError("the discrete gradient has a closed path")  # cannot happen
                 busy.add(f)
                 stack.extend(todo)
                 continue
-            eps = next(s for g, s in sides if g == f)
-            parts = [(g, -eps * s) for g, s in sides if g != f and memo[g]]
+            parts = [(c, sg) for c, sg in sides if memo[c]]
             if not parts:
                 memo[f] = _ZERO
             elif len(parts) == 1 and parts[0][1] == 1:
                 memo[f] = memo[parts[0][0]]
             else:
                 acc: dict[int, int] = {}
-                for g, s in parts:
-                    for j, a in memo[g].items():
-                        v = acc.get(j, 0) + s * a
-                        if v:
-                            acc[j] = v
+                for c, sg in parts:
+                    for j, x in memo[c].items():
+                        y = acc.get(j, 0) + sg * x
+                        if y:
+                            acc[j] = y
                         else:
                             del acc[j]
                 memo[f] = acc if acc else _ZERO
@@ -565,7 +630,7 @@ class MorseHomology:
     """
 
     def __init__(self, space_or_graph: ConfigurationSpace | Graph, n: int | None = None,
-                 ordered: bool = False, base: Iterable | None = None):
+                 ordered: bool = False, base: Iterable | None = None, tree: str = "bfs"):
         from .abelian import abelian_invariants
         if isinstance(space_or_graph, ConfigurationSpace):
             space = space_or_graph
@@ -575,7 +640,7 @@ class MorseHomology:
             space = ConfigurationSpace(space_or_graph, n, ordered)
         self.space = space
         b = space.base_configuration() if base is None else space.normalize(base)
-        X = self.complex = MorseComplex(space.graph, space.n, space.ordered)
+        X = self.complex = MorseComplex(space.graph, space.n, space.ordered, tree)
         self.base = b
         self._base_r = X._norm(X.rank[v] for v in b)
         c0 = X.flow0(self._base_r)

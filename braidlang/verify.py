@@ -7,16 +7,19 @@ whose generators carry motions:
 2. every relator, read as the product of generator motions (inverses for
    negative letters), is null-homotopic (the RAAG word problem,
    :func:`braidlang.homotopy.is_null_homotopic`);
-3. the abelianization agrees with H_1 of the base component computed from the
-   chain complex (squares modulo a spanning tree, sparse Smith forms as in
-   :class:`braidlang.homology.FirstHomology`, cached per graph, n, ordered
-   and base) *through the motions*: the classes of the generators' loops generate H_1 and the
+3. the abelianization agrees with H_1 of the base component *through the
+   motions*: the classes of the generators' loops generate H_1 and the
    abelian invariants agree, so the induced surjection from the
    abelianization onto H_1 is an isomorphism (finitely generated abelian
-   groups are Hopfian).
+   groups are Hopfian).  H_1 comes from the Morse complex of Farley and
+   Sabalka's discrete gradient (:class:`braidlang.homology.MorseHomology`):
+   only the critical cells are listed and the loops flow to them, so the
+   check runs on complexes of 10^8 cells (``method="squares"``: the squares
+   modulo a spanning tree of the whole 1-skeleton, the old way, for
+   comparison).  Cached per graph, n, ordered and base.
 
-Check 3 is skipped, saying so, when the complex has more than ``max_cells``
-cells.
+Check 3 is skipped, saying so, when ``max_cells`` is given and the complex
+has more cells (there is no limit by default).
 
 >>> from braidlang.families import star
 >>> from braidlang.reference import cube_presentation
@@ -30,7 +33,7 @@ from dataclasses import dataclass, field
 
 from .motion import Motion, MotionError
 
-MAX_CELLS = 200_000
+MAX_CELLS: int | None = None  # no limit: the Morse complex is small where UD(G, n) is not
 
 
 @dataclass
@@ -72,8 +75,10 @@ def _letters(w) -> tuple[int, ...]:
     return tuple(w.letters) if hasattr(w, "letters") else tuple(int(x) for x in w)
 
 
-def verify(presentation, *, max_cells: int = MAX_CELLS) -> VerificationReport:
+def verify(presentation, *, max_cells: int | None = MAX_CELLS, method: str = "morse") -> VerificationReport:
     """Check a presentation with motions; see the module docstring."""
+    if method not in ("morse", "squares"):
+        raise ValueError(f"unknown method {method!r}: use 'morse' or 'squares'")
     P = presentation
     report = VerificationReport()
     graph = P.graph
@@ -151,17 +156,24 @@ def verify(presentation, *, max_cells: int = MAX_CELLS) -> VerificationReport:
     # 3. abelianization = H_1 through the motions
     from .configuration_space import ConfigurationSpace
     space = ConfigurationSpace(graph, P.robots or len(base_idx), P.ordered)
-    size = space.num_cells()
-    if size > max_cells:
-        report.add("abelianization is H_1", True,
-                   f"skipped: complex too large ({size} cells > {max_cells})")
-        return report
-    H = _homology(space, base_idx)
+    if max_cells is not None:
+        size = space.num_cells()
+        if size > max_cells:
+            report.add("abelianization is H_1", True,
+                       f"skipped: complex too large ({size} cells > {max_cells})")
+            return report
+    H = _homology(space, base_idx, method)
     inv_p = P.abelian_invariants()
     same = inv_p == H.invariants
     gen_ok = H.generated_by(motions)
-    detail = (f"H_1 = {_describe_invariants(H.invariants)} from the chain complex ({H.num_configs} "
-              f"configurations, {H.num_cells} 1-cells, {H.num_squares} squares); the abelianization is "
+    if method == "morse":
+        c0, c1, c2 = H.num_critical
+        source = (f"the Morse complex ({c0} critical configurations, {c1} critical 1-cells, "
+                  f"{c2} critical squares)")
+    else:
+        source = (f"the chain complex ({H.num_configs} configurations, {H.num_cells} 1-cells, "
+                  f"{H.num_squares} squares)")
+    detail = (f"H_1 = {_describe_invariants(H.invariants)} from {source}; the abelianization is "
               f"{_describe_invariants(inv_p)}" + ("" if same else f", not {_describe_invariants(H.invariants)}")
               + ("; the generators' classes generate H_1" if gen_ok
                  else "; the generators' classes do NOT generate H_1"))
@@ -200,18 +212,24 @@ class _ChainH1:
 
 
 # one H_1 per (graph, robots, ordered, base): verifying a presentation
-# and then its simplification, or several on one graph, builds the complex once
+# and then its simplification, or several on one graph, builds it once (and
+# reuses the flows of the cells the loops pass through)
 _CACHE: dict = {}
-_CACHE_SIZE = 8
+_CACHE_SIZE = 4
 
 
-def _homology(space, base_idx) -> _ChainH1:
+def _homology(space, base_idx, method: str = "morse"):
     # keyed by the base configuration itself (a presentation and its
     # simplification share it; finding its component would cost a search)
-    key = (space.graph, space.n, space.ordered, tuple(base_idx))
+    key = (space.graph, space.n, space.ordered, tuple(base_idx), method)
     H = _CACHE.get(key)
     if H is None:
         if len(_CACHE) >= _CACHE_SIZE:
             _CACHE.pop(next(iter(_CACHE)))
-        H = _CACHE[key] = _ChainH1(space, base_idx)
+        if method == "morse":
+            from .homology import MorseHomology
+            H = MorseHomology(space, base=base_idx)
+        else:
+            H = _ChainH1(space, base_idx)
+        _CACHE[key] = H
     return H
