@@ -254,14 +254,23 @@ def _unit_normalizer(a: int, N: int) -> int:
 
 
 def _divisibility_chain(ds: list[int]) -> list[int]:
-    """Invariant factors of a diagonal matrix: pairwise (gcd, lcm) until each divides the next."""
-    a = list(ds)
+    """Invariant factors of a diagonal matrix with positive entries: pairwise
+    (gcd, lcm) until each divides the next.  Entries 1 go first and entries
+    equal to the lcm of all last, untouched (prime by prime they hold the least
+    and the greatest exponents): the modulus N of :func:`_dense_invariants`
+    fills thousands of places on B_2 of a 300-edge graph, and the pairwise
+    pass over them took 9 s."""
+    ones = [d for d in ds if d == 1]
+    rest = [d for d in ds if d != 1]
+    top = math.lcm(*rest) if rest else 1
+    tops = [d for d in rest if d == top]
+    a = [d for d in rest if d != top]
     for i in range(len(a)):
         for j in range(i + 1, len(a)):
             g = math.gcd(a[i], a[j])
             if g != a[i]:
                 a[i], a[j] = g, a[i] // g * a[j]
-    return a
+    return ones + a + tops
 
 
 def _prime_powers(d: int) -> list[int]:

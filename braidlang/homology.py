@@ -343,6 +343,7 @@ class MorseComplex:
         for r, k in enumerate(self.tree_edge):
             if k >= 0:
                 self.child_end[k] = r
+        self.roots = [r for r, p in enumerate(self.par) if p < 0]
         self.children: list[list[int]] = [[] for _ in order]
         for r, p in enumerate(self.par):
             if p >= 0:
@@ -457,7 +458,7 @@ class MorseComplex:
         root or has its parent in S or in ``anchors``: unions of subtrees grown
         from the roots and from the children of the anchors."""
         children = self.children
-        seeds = [r for r, p in enumerate(self.par) if p < 0 and r not in anchors]
+        seeds = [r for r in self.roots if r not in anchors]
         seeds += [c for a in anchors for c in children[a] if c not in anchors]
 
         def rec(cands: list[int], chosen: list[int], left: int):
