@@ -425,7 +425,7 @@ class _Space:
     """A vertex or edge space: a product of connected subproblems on the
     components it distributes robots over."""
 
-    __slots__ = ("dist", "factors", "fcomp", "foff", "base", "T", "goff", "ngens", "index")
+    __slots__ = ("dist", "factors", "fcomp", "foff", "base", "T", "goff", "ngens", "index", "tpar")
 
     def __init__(self, dist, factors, fcomp):
         self.dist = dist
@@ -439,6 +439,7 @@ class _Space:
         self.ngens = off
         self.base: Config = tuple(sorted(v for s in factors for v in s.base))
         self.T: Word = ()
+        self.tpar = None  # (the parent space, mid): T = parent.T + mid (see SplitSub._walk_T)
         self.goff = 0
         self.index = -1
 
@@ -448,7 +449,7 @@ class SplitSub(Sub):
 
     __slots__ = ("e", "u", "v", "comp_of", "ncomp", "vs", "vs_of", "ycomp_of", "nycomp", "ys",
                  "ys_of", "kindname", "root", "chain", "vdepth", "edepth", "depth",
-                 "bottom")
+                 "bottom", "gstruct", "gmemo")
 
     @property
     def kind(self) -> str:  # type: ignore[override]
@@ -530,13 +531,13 @@ class SplitSub(Sub):
                 Y = ys[b]
                 Xa = spaces[a]
                 if au == a:  # cross e from u to v
-                    spaces[other].T = reduce_word(Xa.T + self._xpath(Xa, _insert(Y.base, u)) + (e + 1,)
-                                                  + inverse_word(self._xpath(spaces[other],
-                                                                             _insert(Y.base, v))))
+                    mid = (self._xpath(Xa, _insert(Y.base, u)) + (e + 1,)
+                           + inverse_word(self._xpath(spaces[other], _insert(Y.base, v))))
                 else:
-                    spaces[other].T = reduce_word(Xa.T + self._xpath(Xa, _insert(Y.base, v)) + (-(e + 1),)
-                                                  + inverse_word(self._xpath(spaces[other],
-                                                                             _insert(Y.base, u))))
+                    mid = (self._xpath(Xa, _insert(Y.base, v)) + (-(e + 1),)
+                           + inverse_word(self._xpath(spaces[other], _insert(Y.base, u))))
+                spaces[other].T = reduce_word(Xa.T + mid)
+                spaces[other].tpar = (Xa, mid)
                 order.append(other)
                 q.append(other)
         if len(seen) != len(spaces):  # UD(H, k) is connected for k <= |V(H)| (MATH.md 5)
@@ -576,6 +577,10 @@ class SplitSub(Sub):
         self.base = spaces[root].base
         self.kindname = self._kind(comps, ycomps)
         names = g.vertices
+        # gstruct[i] = (X, s, j): generator i is X.T (gen j of factor s) X.T^-1;
+        # None for a stable letter (see _walk_gen)
+        self.gstruct: list = []
+        self.gmemo: dict = {}
         # generators: the vertex groups, conjugated along T, then the stable letters
         for i, X in enumerate(self.vs):
             X.index = i
@@ -585,10 +590,10 @@ class SplitSub(Sub):
                 others = [w for w in X.base if w not in s.vset]
                 extra = (f"; the other robots wait at {', '.join(names[w] for w in others)}"
                          if others and k > s.k else "")
-                for gw, gd in zip(s.gens, s.descs):
+                for j, (gw, gd) in enumerate(zip(s.gens, s.descs)):
                     self.gens.append(reduce_word(X.T + gw + Tinv) if X.T else gw)
                     self.descs.append(gd if "wait at" in gd else gd + extra)
-        stable: list[tuple[int, Word]] = []
+                    self.gstruct.append((X, s, j))
         for b, Y in enumerate(ys):
             au, av = ends_of[b]
             if b in tree_b:
@@ -601,6 +606,7 @@ class SplitSub(Sub):
             Y.goff = len(self.gens)
             self.gens.append(reduce_word(loop))
             self.descs.append(self._stable_description(Y, ycomps))
+            self.gstruct.append((Xu, Xv, self._xpath(Xu, cu) + (e + 1,) + inverse_word(self._xpath(Xv, cv))))
         if engine.normalize:
             # the RAAG normal form of a loop is a homotopic loop (MATH.md 6) and a
             # valid motion (it only commutes steps of different robots on disjoint
@@ -609,6 +615,7 @@ class SplitSub(Sub):
             from .homotopy import Pile
             G = engine.graph
             self.gens = [Pile(G).extend(w).normal_form() if len(w) > 8 else w for w in self.gens]
+            self.gstruct = [None] * len(self.gens)
         # relators
         rels = self.rels
         for X in self.vs:
@@ -627,9 +634,13 @@ class SplitSub(Sub):
             tinv = inverse_word(t)
             cu, cv = _insert(Y.base, u), _insert(Y.base, v)
             for s in Y.factors:
-                for gw in engine.short_gens(s):
-                    wu, _ = self.walk(cu, gw)
-                    wv, _ = self.walk(cv, gw)
+                short = engine.short_gens(s) if engine.short else None
+                for j in range(len(s.gens)):
+                    if short is None:
+                        wu, wv = self._walk_gen(s, j, cu), self._walk_gen(s, j, cv)
+                    else:
+                        wu, _ = self.walk(cu, short[j])
+                        wv, _ = self.walk(cv, short[j])
                     r = reduce_word(wu + t + inverse_word(wv) + tinv)
                     if r:
                         rels.append(r)
@@ -638,6 +649,54 @@ class SplitSub(Sub):
                          stable_letters=sum(1 for Y in ys if Y.goff >= 0))
 
     # ------------------------------------------------------------ helpers
+    def _walk_gen(self, s, j: int, x: Config) -> Word:
+        """The word of generator j of a subproblem s (a loop at s's base), walked
+        here from x (s's base plus robots waiting elsewhere).  A generator
+        ``T g T^-1`` of s is walked as W(T) W'(g) W(T)^-1, with W(T) and W'(g)
+        memoized per start: the generators of one vertex space share their
+        conjugator T, and the nested tree paths were most of the letters walked
+        (B_6(K_4): 137 000 letters flat for the cylinder relators)."""
+        key = (id(s), j, x)
+        memo = self.gmemo
+        w = memo.get(key)
+        if w is not None:
+            return w
+        gs = getattr(s, "gstruct", None)
+        st = gs[j] if gs is not None else None
+        if st is None:
+            w, _ = self.walk(x, s.gens[j])
+        elif isinstance(st[1], _Space):  # a stable letter: Xu.T mid Xv.T^-1
+            Xu, Xv, mid = st
+            wu, xu = self._walk_T(Xu, x)
+            wm, _ = self.walk(xu, mid)
+            wv, _ = self._walk_T(Xv, x)
+            w = reduce_word(wu + wm + inverse_word(wv))
+        else:
+            X, s2, j2 = st
+            if X.T:
+                wT, x1 = self._walk_T(X, x)
+                w = reduce_word(wT + self._walk_gen(s2, j2, x1) + inverse_word(wT)) if wT else \
+                    self._walk_gen(s2, j2, x1)
+            else:
+                w = self._walk_gen(s2, j2, x)
+        memo[key] = w
+        return w
+
+    def _walk_T(self, X: "_Space", x: Config) -> tuple[Word, Config]:
+        """The walk here of the conjugator X.T of a vertex space X (of some
+        subproblem) from x, along the spanning tree of its graph of
+        components: T = parent.T + mid, so prefixes are shared (memoized)."""
+        if X.tpar is None:
+            return (), x
+        key = (id(X), x)
+        got = self.gmemo.get(key)
+        if got is None:
+            P, mid = X.tpar
+            wp, xp = self._walk_T(P, x)
+            wm, xm = self.walk(xp, mid)
+            got = self.gmemo[key] = (reduce_word(wp + wm) if wp else wm, xm)
+        return got
+
     def _dist(self, x: Config) -> tuple:
         if self.ncomp == 1:
             return (len(x),)
@@ -782,7 +841,8 @@ class Simplified:
     the cylinder relators few; without it the raw presentations of
     ``B_6(K_4)`` already have ~10^4 generators."""
 
-    __slots__ = ("raw", "vset", "eset", "k", "base", "gens", "descs", "rels", "subst", "memo", "kind")
+    __slots__ = ("raw", "vset", "eset", "k", "base", "gens", "descs", "rels", "subst", "memo", "kind",
+                 "gstruct")
 
     def __init__(self, raw: Sub):
         from .tietze import simplify
@@ -791,6 +851,8 @@ class Simplified:
         opts = raw.engine.tietze_options
         rels, kept, subst = simplify(len(raw.gens), raw.rels, **opts)
         self.gens = [raw.gens[i] for i in kept]
+        gs = getattr(raw, "gstruct", None)
+        self.gstruct = [gs[i] for i in kept] if gs is not None else None
         self.descs = [raw.descs[i] for i in kept]
         self.rels = [tuple(r.letters) for r in rels]
         self.subst = [tuple(w.letters) for w in subst]
