@@ -1,9 +1,15 @@
 """Graph braid groups as presentations with motions: ``braid_group(G, n)``.
 
 ``braid_group(G, n)`` is the topological group ``pi_1 UC(G, n)``, computed on
-``G.smallest_subdivision(n)`` (MATH.md 2); the presentation's ``graph`` is that
-subdivided copy, and its trace says so.  ``braid_group(G, n, discrete=True)``
-is exactly ``pi_1 UD(G, n)`` of the given graph.  ``method="kurlin"`` (the
+``G.smallest_subdivision(n)`` (MATH.md 2; for a graph built by construction
+steps from one computed recently, a sufficient subdivision extending that
+one's, so that the engine's memo is reused); the presentation's ``graph`` is
+that subdivided copy, and its trace says so.  ``braid_group(G, n,
+discrete=True)`` is exactly ``pi_1 UD(G, n)`` of the given graph.  Either way,
+when the graph is sufficiently subdivided but has chains longer than MATH.md 2
+needs, the engine runs on a shorter subdivision and the presentation is
+carried back to the graph (:mod:`braidlang.subdivision_map`;
+``reduce_subdivision=False`` switches this off).  ``method="kurlin"`` (the
 default) runs the edge-by-edge engine (:mod:`braidlang.engine`);
 ``method="cube"`` the reference presentation (spanning tree + squares).
 
@@ -76,7 +82,7 @@ def braid_group(graph: Graph, n: int, discrete: bool = False, method: str = "kur
     ubase = normalize_config(H, base) if base is not None else None
     if ubase is not None and len(ubase) != n:
         raise BraidGroupError(f"the base configuration has {len(ubase)} robots, not {n}")
-    smap = reduction(H, n) if reduce_subdivision else None
+    smap = reduction(H, n, order) if reduce_subdivision else None
     if smap is None:
         return _engine_presentation(H, n, order, ubase, simplify_factors, notes)
     K = smap.small
@@ -177,7 +183,7 @@ def pure_braid_group(graph: Graph, n: int, discrete: bool = False, method: str =
         pos = normalize_config(H, base, ordered=True)
         if len(pos) != n:
             raise BraidGroupError(f"the base configuration has {len(pos)} robots, not {n}")
-    smap = reduction(H, n) if reduce_subdivision else None
+    smap = reduction(H, n, order) if reduce_subdivision else None
     if smap is None:
         return _ordered_presentation(H, n, order, pos, simplify_factors, notes)
     K = smap.small

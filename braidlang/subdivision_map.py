@@ -80,9 +80,12 @@ class SubdivisionMap:
 
     ``reduces`` is False when no chain is longer than it needs to be (then
     ``small is graph``).  Only use it when ``graph.is_sufficiently_subdivided(n)``
-    (:func:`reduction` checks).  ``small.origin[k]`` is the edge of G whose place
-    edge k takes (the last edge of a shortened chain stands for the rest of it),
-    ``small.parent`` is G, so the engine's default order follows G's.
+    (:func:`reduction` checks).  ``small.origin[k]`` is the edge of G that edge
+    k stands for; the last edge of a shortened chain stands for the rest of
+    the chain and its origin is the one of those G edges that comes last in
+    ``order`` (default: the engine's default order of G), because the walk
+    exists in G only from then on.  ``small.parent`` is G, so the engine's
+    default order of G' follows G's.
 
     >>> from braidlang.families import star
     >>> S = SubdivisionMap(star(3).subdivide(6), 3)      # each leg needs 3 edges
@@ -90,7 +93,7 @@ class SubdivisionMap:
     (9, ('1', 'v', '2', '3'))
     """
 
-    def __init__(self, graph: Graph, n: int):
+    def __init__(self, graph: Graph, n: int, order: Sequence[int] | None = None):
         self.graph = G = graph
         self.n = n
         deg = [len(x) for x in G.incident]
@@ -129,8 +132,13 @@ class SubdivisionMap:
             return
         keep_v = [i for i in range(G.num_vertices) if i not in drop_v]
         keep_e = [k for k in range(G.num_edges) if k not in drop_e]
+        if order is None:
+            from .engine import default_order
+            order = default_order(G)
+        rank = {f: i for i, f in enumerate(order)}
+        last = {c.edges[c.Lp - 1]: max(c.edges[c.Lp - 1:], key=rank.__getitem__) for c in self.chains}
         H = Graph([G.name(i) for i in keep_v], [replace.get(k, G.edges[k]) for k in keep_e],
-                  (Step("from_edges", ()),), origin=keep_e, parent=G)
+                  (Step("from_edges", ()),), origin=[last.get(k, k) for k in keep_e], parent=G)
         self.small = H
         self.to_big_v = keep_v
         self.to_big_e = keep_e
@@ -347,15 +355,18 @@ class SubdivisionMap:
         trace.insert(1 if trace else 0, line)
         notes = dict(P.notes) if isinstance(P.notes, dict) else {}
         notes["subdivision_map"] = self
+        notes["small"] = P  # the presentation on G' (verify it there: a smaller complex)
         Q = Presentation(gens, P.relators, graph=G, robots=P.robots, ordered=ordered,
                          base=[G.name(i) for i in big_base], rewriter=rewriter, trace=trace,
                          method=P.method, notes=notes)
         return Q
 
 
-def reduction(graph: Graph, n: int) -> SubdivisionMap | None:
+def reduction(graph: Graph, n: int, order: Sequence[int] | None = None) -> SubdivisionMap | None:
     """The map to a smaller subdivision when ``graph`` is sufficiently
-    subdivided for ``n`` robots and has a chain longer than needed, else None.
+    subdivided for ``n`` robots and has a chain longer than needed, else None
+    (``order``: the construction order of ``graph``'s edges, see
+    :class:`SubdivisionMap`).
 
     >>> from braidlang.families import complete_graph
     >>> reduction(complete_graph(4).subdivide(8), 3).small.num_edges     # 4 edges per chain
@@ -365,7 +376,7 @@ def reduction(graph: Graph, n: int) -> SubdivisionMap | None:
     """
     if n < 1 or not graph.is_sufficiently_subdivided(n):
         return None
-    S = SubdivisionMap(graph, n)
+    S = SubdivisionMap(graph, n, order)
     return S if S.reduces else None
 
 
