@@ -1,0 +1,497 @@
+"""Narration: a short, true sentence saying what a motion does, read off the motion.
+
+The engine names a generator by where it came from ("stable letter of the
+cylinder over ..."); after conjugation to the base point that says little about
+what the robots actually do.  :func:`narrate` replays the motion instead, tracks
+every robot through the steps and reports
+
+* the net permutation of the robots ("the robots at a and b exchange places",
+  "the robots at a, b, c move cyclically a -> b -> c -> a"); for each cycle of
+  the permutation the concatenated paths of its robots form a closed walk: if it
+  is null-homotopic in the graph the robots pass each other along a tree
+  ("passing at v", a vertex where one of them waited aside while the other went
+  through), otherwise they rotate around a cycle of the graph;
+* each robot that comes back to its start along a closed walk that is not
+  null-homotopic in the graph ("runs once around the cycle a - x - y - a");
+* robots that move and come back the same way ("step aside and return") and
+  robots that never move ("the others stay at ...").
+
+Homotopy of a robot's own path is free reduction of its edge word (the
+fundamental groupoid of a graph is free on its edges), so every such claim is
+decided exactly.  :func:`analyse` returns the facts as data; :func:`narrate`
+turns them into at most about 200 characters, summarising when needed.
+
+>>> from braidlang.families import star
+>>> from braidlang.motion import Motion
+>>> T = star(3)                      # edges 0: 1-v, 1: v-2, 2: v-3
+>>> swap = Motion.from_configs(T, [["1", "2"], ["v", "2"], ["3", "2"], ["3", "v"],
+...                                ["3", "1"], ["v", "1"], ["2", "1"]])
+>>> narrate(swap)
+'the robots at 1 and 2 exchange places, passing at v'
+"""
+from __future__ import annotations
+
+import re
+from collections import Counter
+from dataclasses import dataclass, field
+from typing import Callable, Sequence
+
+from .graph import Graph
+from .homotopy import Pile
+from .motion import Motion
+
+LIMIT = 200  # characters of narration before the origin
+
+Letter = int  # +-(edge index + 1), as in motion.py
+
+
+# ---------------------------------------------------------------- free words
+def free_reduce(word: Sequence[Letter]) -> list[Letter]:
+    """Cancel back-and-forth steps ``x, -x`` (homotopy of a walk rel its ends).
+
+    >>> free_reduce([1, 2, -2, 3, -3, -1, 4])
+    [4]
+    """
+    out: list[Letter] = []
+    for x in word:
+        if out and out[-1] == -x:
+            out.pop()
+        else:
+            out.append(x)
+    return out
+
+
+def cyclic_split(word: Sequence[Letter]) -> tuple[list[Letter], list[Letter]]:
+    """``(tail, core)`` with a reduced closed word = tail + core + tail^-1 and
+    core cyclically reduced.
+
+    >>> cyclic_split([1, 2, 3, -1])
+    ([1], [2, 3])
+    """
+    w = list(word)
+    i = 0
+    while 2 * i + 1 < len(w) and w[i] == -w[len(w) - 1 - i]:
+        i += 1
+    return w[:i], w[i:len(w) - i]
+
+
+def primitive_root(word: Sequence[Letter]) -> tuple[list[Letter], int]:
+    """``(root, k)`` with ``word == root * k`` and k as large as possible.
+
+    >>> primitive_root([1, 2, 1, 2])
+    ([1, 2], 2)
+    """
+    n = len(word)
+    for p in range(1, n + 1):
+        if n % p == 0 and list(word[:p]) * (n // p) == list(word):
+            return list(word[:p]), n // p
+    return list(word), 1
+
+
+def walk_vertices(graph: Graph, start: int, word: Sequence[Letter]) -> list[int]:
+    """The vertices visited by the walk from ``start`` along ``word`` (ends included)."""
+    out = [start]
+    for x in word:
+        u, v = graph.ends[abs(x) - 1]
+        out.append(v if x > 0 else u)
+    return out
+
+
+# ---------------------------------------------------------------- the facts
+@dataclass
+class Winding:
+    """A robot's reduced closed walk ``tail * root**times * tail^-1``: from its
+    start along ``tail`` to ``base``, ``times`` times around ``root`` (a simple
+    cycle of the graph when ``simple``), and back."""
+
+    tail: list[Letter]
+    base: int
+    root: list[Letter]
+    times: int
+    simple: bool
+
+
+@dataclass
+class Narrative:
+    """What a motion does, robot by robot (robot i starts at ``start[i]``).
+
+    ``cycles``: the permutation's cycles of length >= 2 (robot indices, each
+    robot followed by the one whose start it reaches); ``around[c]``: the
+    combined closed walk of cycle c as a :class:`Winding` (None when it is
+    null-homotopic); ``passing[c]``: vertices where two robots of cycle c pass
+    each other (one waits aside while the other goes through; see
+    :func:`passings`), most often first; ``winds``: robot -> :class:`Winding`
+    for returning robots whose walk is not null-homotopic; ``aside``: robots that move and return along a
+    null-homotopic walk; ``still``: robots that never move; ``elsewhere``: for
+    a motion that is not a loop, robots that end away from their start at a
+    vertex no robot started at (or anywhere, if ordered); ``null_homotopic``:
+    whether the loop is null-homotopic, when no robot path already shows it
+    is not; ``aside_passing``: then, if it is not, where the robots of
+    ``aside`` pass each other."""
+
+    graph: Graph
+    ordered: bool
+    is_loop: bool
+    start: tuple[int, ...]
+    end: tuple[int, ...]
+    walks: list[list[Letter]]
+    cycles: list[list[int]] = field(default_factory=list)
+    around: list[Winding | None] = field(default_factory=list)
+    passing: list[list[int]] = field(default_factory=list)
+    winds: dict[int, Winding] = field(default_factory=dict)
+    aside: list[int] = field(default_factory=list)
+    still: list[int] = field(default_factory=list)
+    elsewhere: list[int] = field(default_factory=list)
+    null_homotopic: bool | None = None
+    aside_passing: list[int] = field(default_factory=list)
+
+
+def track(motion: Motion) -> tuple[list[list[Letter]], tuple[int, ...]]:
+    """Each robot's own walk (its letters in order) and where it ends; robot i
+    starts at ``motion.start_idx[i]``.
+
+    >>> from braidlang.families import path_graph
+    >>> track(Motion(path_graph(3), ["1", "3"], [1, 3]))   # edges 0: 1-2, 2: 3-4
+    ([[1], [3]], (1, 3))
+    """
+    g = motion.graph
+    pos = list(motion.start_idx)
+    where = {v: i for i, v in enumerate(pos)}
+    walks: list[list[Letter]] = [[] for _ in pos]
+    for x in motion.word:
+        u, v = g.ends[abs(x) - 1]
+        if x < 0:
+            u, v = v, u
+        r = where.pop(u)
+        where[v] = r
+        pos[r] = v
+        walks[r].append(x)
+    return walks, tuple(pos)
+
+
+def winding(graph: Graph, start: int, closed: Sequence[Letter]) -> Winding | None:
+    """The :class:`Winding` of a closed walk from ``start``; None if it is null-homotopic."""
+    red = free_reduce(closed)
+    if not red:
+        return None
+    tail, core = cyclic_split(red)
+    base = walk_vertices(graph, start, tail)[-1]
+    root, times = primitive_root(core)
+    vs = walk_vertices(graph, base, root)[:-1]
+    return Winding(tail, base, root, times, len(set(vs)) == len(vs))
+
+
+def passings(motion: Motion, robots: set[int]) -> Counter:
+    """Vertices where two robots of ``robots`` pass each other, with how often.
+
+    A passing at v: a robot arrives at v along an edge a and leaves along
+    another edge b while a second robot is away from v, having last left v
+    along a third edge (so v has degree >= 3: one waits aside, the other goes
+    through).  Per pair of robots and vertex, a passing cancels against the
+    next one when that undoes it (the same robot back from b to a, the other
+    still on the same side): what is counted is the reduced sequence, so a
+    conjugating path and its inverse add nothing."""
+    g = motion.graph
+    pos = list(motion.start_idx)
+    where = {v: i for i, v in enumerate(pos)}
+    arrived: list[int | None] = [None] * len(pos)  # edge of each robot's last arrival
+    side: dict[tuple[int, int], int] = {}  # (robot, v) -> edge it last left v by, while away
+    events: dict[tuple[int, int, int], list[tuple]] = {}  # (v, robot, robot) -> reduced events
+    for x in motion.word:
+        k = abs(x) - 1
+        u, v = g.ends[k]
+        if x < 0:
+            u, v = v, u
+        if u == v:
+            continue  # a loop edge takes nobody off the vertex
+        r = where.pop(u)
+        where[v] = r
+        pos[r] = v
+        a = arrived[r]
+        if r in robots and a is not None and a != k:  # r went through u from a to k
+            for y in robots:
+                s = side.get((y, u))
+                if y != r and s is not None and s != a and s != k:
+                    ev = (r, a, k, s)
+                    seq = events.setdefault((u, min(r, y), max(r, y)), [])
+                    if seq and seq[-1] == (r, k, a, s):
+                        seq.pop()
+                    else:
+                        seq.append(ev)
+        side[(r, u)] = k
+        side.pop((r, v), None)  # back at v: no longer away from it
+        arrived[r] = k
+    count: Counter = Counter()
+    for (v, _, _), seq in events.items():
+        if seq:
+            count[v] += len(seq)
+    return count
+
+
+def analyse(motion: Motion) -> Narrative:
+    """The facts :func:`narrate` states, as data.
+
+    >>> from braidlang.families import cycle
+    >>> N = analyse(Motion(cycle(4), ["1"], [1, 2, 3, -3, 3, 4]))   # edges 0: 1-2 ... 3: 4-1
+    >>> N.winds[0].root, N.winds[0].times, N.winds[0].simple
+    ([1, 2, 3, 4], 1, True)
+    """
+    g = motion.graph
+    walks, end = track(motion)
+    start = motion.start_idx
+    N = Narrative(g, motion.ordered, motion.is_loop, start, end, walks)
+    at_start = {v: i for i, v in enumerate(start)}
+    nxt: dict[int, int] = {}
+    for i, (a, b) in enumerate(zip(start, end)):
+        if not walks[i]:
+            N.still.append(i)
+        elif a == b:
+            w = winding(g, a, walks[i])
+            if w is None:
+                N.aside.append(i)
+            else:
+                N.winds[i] = w
+        elif not motion.ordered and b in at_start:
+            nxt[i] = at_start[b]
+        else:
+            N.elsewhere.append(i)
+    seen: set[int] = set()
+    for i in sorted(nxt):  # permutation cycles (chains, for a motion that is not a loop)
+        if i in seen:
+            continue
+        j = i
+        while j in nxt and nxt[j] != i and nxt[j] not in seen:
+            j = nxt[j]
+        if nxt.get(j) != i:
+            continue  # part of a chain: handled below
+        cyc = [i]
+        seen.add(i)
+        while nxt[cyc[-1]] != i:
+            cyc.append(nxt[cyc[-1]])
+            seen.add(cyc[-1])
+        N.cycles.append(cyc)
+        combined = [x for r in cyc for x in walks[r]]
+        N.around.append(winding(g, start[i], combined))
+        N.passing.append(_junctions(motion, set(cyc)) if N.around[-1] is None else [])
+    N.elsewhere += sorted(i for i in nxt if i not in seen)
+    N.elsewhere.sort()
+    if N.is_loop and not N.cycles and not N.winds:
+        N.null_homotopic = Pile(g).extend(motion.word).is_empty()
+        if not N.null_homotopic:
+            N.aside_passing = _junctions(motion, set(N.aside))
+    return N
+
+
+def _junctions(motion: Motion, robots: set[int]) -> list[int]:
+    cnt = passings(motion, robots)
+    return sorted(cnt, key=lambda v: (-cnt[v], v))
+
+
+# ---------------------------------------------------------------- the words
+_TIMES = {1: "once", 2: "twice"}
+_PLAIN = re.compile(r"[^,;\s()\[\]\"']+")
+
+
+def vertex_label(name: str) -> str:
+    """A vertex name as the sentences show it: quoted when it has a comma,
+    space or bracket (grid vertices ``1,2``), so that lists stay readable.
+
+    >>> vertex_label("v"), vertex_label("1,2")
+    ('v', '"1,2"')
+    """
+    return name if _PLAIN.fullmatch(name) else '"' + name.replace('"', '\\"') + '"'
+
+
+def _listing(items: Sequence[str], level: int = 2, keep: int = 2) -> str:
+    """``a, b, c`` at level 2, ``a, b and 3 more`` below; ``a and b`` for two.
+
+    >>> _listing(["a", "b"]), _listing(["a", "b", "c", "d"], 1)
+    ('a and b', 'a, b and 2 more')
+    """
+    items = list(items)
+    if level < 2 and len(items) > keep + 1:
+        return ", ".join(items[:keep]) + f" and {len(items) - keep} more"
+    if len(items) == 2:
+        return f"{items[0]} and {items[1]}"
+    return ", ".join(items)
+
+
+class _Clause:
+    """A clause rendered at detail level 2 (full), 1 (summarised) or 0 (terse)."""
+
+    def __init__(self, render: Callable[[int], str], spare: bool = False):
+        self.render = render
+        self.level = 2
+        self.spare = spare  # implied by the rest: the first to go when space is short
+
+    def text(self) -> str:
+        return self.render(self.level)
+
+
+def _cycle_phrase(g: Graph, w: Winding, level: int, edge_base: int, verb: str) -> str:
+    """``runs once around the cycle x - y - z - x (edges 3, 5, 8)`` and the like."""
+    vs = walk_vertices(g, w.base, w.root)
+    names = [vertex_label(g.vertices[v]) for v in vs]
+    es = [abs(x) - 1 + edge_base for x in w.root]
+    times = _TIMES.get(w.times, f"{w.times} times")
+    if len(w.root) == 1 and vs[0] == vs[1]:
+        return f"{verb} {times} around the loop edge {es[0]} at {names[0]}"
+    shape, prep = ("cycle", "around") if w.simple else ("closed walk", "along")
+    if level == 2:
+        return f"{verb} {times} {prep} the {shape} {' - '.join(names)} (edges {', '.join(map(str, es))})"
+    branch = [vertex_label(g.vertices[v]) for v in dict.fromkeys(vs) if len(g.incident[v]) != 2]
+    if level == 1 and branch:
+        return f"{verb} {times} {prep} a {shape} of {len(es)} edges through {_listing(branch, 1, 3)}"
+    return f"{verb} {times} {prep} a {shape} of {len(es)} edges"
+
+
+def _clauses(N: Narrative, edge_base: int) -> list[_Clause]:
+    g = N.graph
+    at = [vertex_label(g.vertices[v]) for v in N.start]  # robot -> where it starts
+    out: list[_Clause] = []
+
+    def who(i: int) -> str:
+        return f"robot {i + 1} (at {at[i]})" if N.ordered else f"the robot at {at[i]}"
+
+    def many(rs: Sequence[int], level: int) -> str:
+        if N.ordered:
+            return (f"robots {_listing([str(r + 1) for r in rs], level)} "
+                    f"(at {_listing([at[r] for r in rs], level)})")
+        return f"the robots at {_listing([at[r] for r in rs], level)}"
+
+    def junctions(vs: Sequence[int], level: int) -> str:
+        return _listing([vertex_label(g.vertices[v]) for v in vs], min(level, 1), 2)
+
+    def perm(level: int, cyc: list[int], w: Winding | None, passing: list[int]) -> str:
+        names = [at[r] for r in cyc]
+        if len(cyc) == 2:
+            s = f"the robots at {names[0]} and {names[1]} exchange places"
+        elif level == 2 or len(cyc) <= 4:
+            s = f"the robots at {', '.join(names)} move cyclically {' -> '.join(names + names[:1])}"
+        else:
+            s = f"{len(cyc)} robots move cyclically {names[0]} -> {names[1]} -> ... -> {names[0]}"
+        if w is not None:
+            s += ", " + _cycle_phrase(g, w, level, edge_base, "together going")
+        elif passing and level > 0:
+            s += f", passing at {junctions(passing, level)}"
+        return s
+
+    def wind(level: int, i: int, w: Winding) -> str:
+        if not w.tail:
+            return f"{who(i)} {_cycle_phrase(g, w, level, edge_base, 'runs')}"
+        return (f"{who(i)} goes to {vertex_label(g.vertices[w.base])}, "
+                f"{_cycle_phrase(g, w, level, edge_base, 'runs')} and comes back")
+
+    def winds(level: int) -> str:
+        if level > 0 or len(N.winds) == 1:
+            return "; ".join(wind(level, i, w) for i, w in N.winds.items())
+        groups: dict[str, list[int]] = {}  # tersest: robots with alike walks together
+        for i, w in N.winds.items():
+            groups.setdefault(_cycle_phrase(g, w, 0, edge_base, "run"), []).append(i)
+        return "; ".join(f"{who(rs[0])} {ph.replace('run ', 'runs ', 1)}" if len(rs) == 1
+                         else f"{many(rs, 2)} each {ph}" for ph, rs in groups.items())
+
+    def away(level: int, rs: list[int]) -> str:
+        ends = _listing([vertex_label(g.vertices[N.end[r]]) for r in rs], level)
+        if len(rs) == 1:
+            return f"{who(rs[0])} ends at {ends}"
+        return f"{many(rs, level)} end at {ends}" if level else f"{len(rs)} robots end elsewhere"
+
+    def aside(level: int, rs: list[int]) -> str:
+        if len(rs) == 1:
+            s = f"{who(rs[0])} steps aside and returns"
+        elif level == 0:
+            s = f"{len(rs)} robots step aside and return"
+        else:
+            s = f"{many(rs, level)} step aside and return"
+        if N.aside_passing and level > 0:
+            s += f", passing each other at {junctions(N.aside_passing, level)}"
+        return s
+
+    def still(level: int, rs: list[int], alone: bool) -> str:
+        where = [at[r] for r in rs]
+        if alone:  # nobody moves
+            return f"no robot moves: the robots stay at {', '.join(where)}"
+        if len(rs) == 1:
+            return (f"robot {rs[0] + 1} stays at {where[0]}" if N.ordered
+                    else f"the other robot stays at {where[0]}")
+        if level == 0:
+            return f"the {len(rs)} others stay put"
+        if N.ordered:
+            return f"robots {_listing([str(r + 1) for r in rs], level)} stay at {_listing(where, level)}"
+        return f"the others stay at {_listing(where, level)}"
+
+    if N.ordered and N.is_loop and any(N.walks):
+        out.append(_Clause(lambda level: "every robot returns to its start" if level else "",
+                           spare=True))
+    for cyc, w, passing in zip(N.cycles, N.around, N.passing):
+        out.append(_Clause(lambda level, c=cyc, w=w, p=passing: perm(level, c, w, p)))
+    if N.winds:
+        out.append(_Clause(winds))
+    if N.elsewhere:
+        out.append(_Clause(lambda level, rs=N.elsewhere: away(level, rs)))
+    if N.aside:
+        out.append(_Clause(lambda level, rs=N.aside: aside(level, rs)))
+    if N.still:
+        alone = not out
+        out.append(_Clause(lambda level, rs=N.still, a=alone: still(level, rs, a)))
+    if N.null_homotopic is not None and (N.aside or N.elsewhere):
+        nh = N.null_homotopic
+        out.append(_Clause(lambda level: "the loop is null-homotopic" if nh
+                           else "yet the loop is not null-homotopic"))
+    return out
+
+
+def _fit(clauses: list[_Clause], limit: int) -> str:
+    """Lower the detail of the longest clauses until the sentence fits; then
+    drop clauses from the end (saying so)."""
+    join = lambda cs: "; ".join(t for t in (c.text() for c in cs) if t)  # noqa: E731
+    for c in clauses:
+        if c.spare and len(join(clauses)) > limit:
+            c.level = 0
+    while len(join(clauses)) > limit:
+        lowerable = [c for c in clauses if c.level > 0]
+        if not lowerable:
+            break
+        c = max(lowerable, key=lambda c: len(c.text()))
+        c.level -= 1
+    if len(join(clauses)) <= limit:
+        return join(clauses)
+    kept = list(clauses)
+    while len(kept) > 1 and len(join(kept)) + len("; and more") > limit:
+        kept.pop()
+    return join(kept) + "; and more"
+
+
+def narrate(motion: Motion, origin: str | None = None, *, edge_base: int = 0,
+            limit: int = LIMIT) -> str:
+    """A short true sentence saying what ``motion`` does (any number of robots,
+    unordered or ordered); ``origin`` (the engine's reason for the generator) is
+    appended in square brackets; edges are numbered from ``edge_base``.
+
+    >>> from braidlang.families import theta
+    >>> Th = theta(3)                    # edges 0, 1, 2: a - b
+    >>> narrate(Motion(Th, ["a"], [1, -2]), "pro:CreateCyclesUnordered")
+    'the robot at a runs once around the cycle a - b - a (edges 0, 1) [pro:CreateCyclesUnordered]'
+    """
+    text = _fit(_clauses(analyse(motion), edge_base), limit)
+    if not text:
+        text = "no robots"
+    return f"{text} [{origin}]" if origin else text
+
+
+_WAIT = re.compile(r"(;\s*|,?\s+while\s+)(the other robots|the others|robots)\b[^;()]*?\bwait\b( at [^;()]*)?")
+
+
+def provenance(description: str) -> str:
+    """The structural reason in an engine description, without its claims about
+    where the other robots wait (false after conjugation to the base point).
+
+    >>> provenance("stable letter of the cylinder over UD({2}, 2) x edge 4 (1 - e2.1); "
+    ...            "robots wait at 2, 3 (pro:AddHangingEdgeUnordered)")
+    'stable letter of the cylinder over UD({2}, 2) x edge 4 (1 - e2.1) (pro:AddHangingEdgeUnordered)'
+    >>> provenance("one robot runs around the cycle closed by edge 7 while the others wait at 2, e0.1")
+    'one robot runs around the cycle closed by edge 7'
+    """
+    text = _WAIT.sub(" ", description)
+    return re.sub(r"\s+", " ", re.sub(r"\s+([:;,])", r"\1", text)).strip()
