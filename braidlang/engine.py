@@ -783,10 +783,43 @@ class SplitSub(Sub):
         t = (Y.goff + 1,) if Y.goff >= 0 else ()
         if c == Y.base:
             return t
-        q = self._ypath(Y, c)
-        w1, _ = self.walk(_insert(Y.base, self.u), q)
-        w2, _ = self.walk(_insert(Y.base, self.v), q)
+        w1 = self._walk_space_path(Y, c, self.ycomp_of, _insert(Y.base, self.u))
+        w2 = self._walk_space_path(Y, c, self.ycomp_of, _insert(Y.base, self.v))
         return reduce_word(inverse_word(w1) + t + w2)
+
+    def _walk_space_path(self, Y: "_Space", c: Config, co: dict, start: Config) -> Word:
+        """The walk here, from ``start``, of the tree path of the product space Y
+        to c (factor by factor, see :meth:`_walk_path`)."""
+        out: list[int] = []
+        cur = start
+        for s, ci in zip(Y.factors, Y.fcomp):
+            w, cur = self._walk_path(s, tuple(y for y in c if co[y] == ci), cur)
+            out.extend(w)
+        return reduce_word(out)
+
+    def _walk_path(self, s, xs: Config, start: Config) -> tuple[Word, Config]:
+        """The walk here, from ``start`` (s's base plus robots waiting
+        elsewhere), of s's tree path ``P_s(xs) = X.T P_X(xs)``: its conjugator
+        part is walked by :meth:`_walk_T`, memoized per start, so the crossings
+        at the configurations of one vertex space share it."""
+        R = s.raw if isinstance(s, Simplified) else s
+        if isinstance(R, SplitSub) and R.root is not None:
+            d = max(map(R.vdepth.__getitem__, xs)) if xs else -1
+            if d != R.depth:
+                R = R.chain[d] if d >= 0 else R.bottom
+        if not isinstance(R, SplitSub):
+            return self.walk(start, R.path(xs))
+        X = R.vs_of[R._dist(xs)]
+        w, cur = self._walk_T(X, start)
+        if len(X.factors) == 1:
+            w2, cur = self._walk_path(X.factors[0], xs, cur)
+            return (reduce_word(w + w2) if w else w2), cur
+        out = list(w)
+        co = R.comp_of
+        for f, ci in zip(X.factors, X.fcomp):
+            w2, cur = self._walk_path(f, tuple(y for y in xs if co[y] == ci), cur)
+            out.extend(w2)
+        return reduce_word(out), cur
 
     def _kind(self, comps, ycomps) -> str:
         g = self.engine.graph

@@ -40,26 +40,38 @@ class Generator:
     description: str = ""
 
 
-def normalize_relators(relators: Iterable) -> list[Word]:
+def normalize_relators(relators: Iterable, names: tuple[str, ...] | None = None) -> list[Word]:
     """Cyclically reduced relators without trivial ones and without repeats up
-    to cyclic permutation and inversion (the first copy is kept).
+    to cyclic permutation and inversion (the first copy is kept); ``names``
+    are the generator names the words print with.
 
     >>> [r.letters for r in normalize_relators([[1, 2, -1], [2], [-2], [1, -1]])]
     [(2,)]
     """
     out: list[Word] = []
     seen: set[tuple[int, ...]] = set()
+    cache = _NORMAL
+    if len(cache) > _NORMAL_MAX:
+        cache.clear()
     for r in relators:
-        letters = r.letters if isinstance(r, Word) else tuple(int(x) for x in r)
-        w = cyclic_reduce(letters)
-        if not w:
-            continue
-        key = cyclic_key(w)
-        if key in seen:
+        letters = r.letters if isinstance(r, Word) else (r if type(r) is tuple else tuple(int(x) for x in r))
+        got = cache.get(letters)
+        if got is None:
+            w = tuple(cyclic_reduce(letters))
+            got = cache[letters] = (w, cyclic_key(w) if w else ())
+        w, key = got
+        if not w or key in seen:
             continue
         seen.add(key)
-        out.append(Word._raw(tuple(w), None))
+        out.append(Word._raw(w, names))
     return out
+
+
+# cyclic reductions and keys of relators seen recently: the presentation of a
+# graph with one more edge repeats most relators of the previous one (the
+# engine's incremental update), and Booth's rotation was a fifth of its time
+_NORMAL: dict[tuple[int, ...], tuple[tuple[int, ...], tuple[int, ...]]] = {}
+_NORMAL_MAX = 400_000
 
 
 class Presentation:
@@ -93,14 +105,14 @@ class Presentation:
             raise PresentationError(f"generator names must be distinct; repeated: {', '.join(dup)}")
         self._generators: list[Generator] = gens
         self._names: tuple[str, ...] = tuple(names)
-        rels = normalize_relators(relators)
+        rels = normalize_relators(relators, self._names)
         n = len(gens)
         for r in rels:
-            for x in r.letters:
-                if abs(x) > n:
-                    raise PresentationError(f"relator {list(r.letters)} uses generator {abs(x)} "
-                                            f"but there are only {n} generators")
-        self._relators: list[Word] = [r.with_names(self._names) for r in rels]
+            if r.letters and (max(r.letters) > n or -min(r.letters) > n):
+                x = next(x for x in r.letters if abs(x) > n)
+                raise PresentationError(f"relator {list(r.letters)} uses generator {abs(x)} "
+                                        f"but there are only {n} generators")
+        self._relators: list[Word] = rels
         self.graph = graph
         self.robots = int(robots)
         self.ordered = bool(ordered)
