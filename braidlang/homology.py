@@ -425,19 +425,31 @@ class MorseComplex:
         n, ends, par, child = self.n, self.ends, self.par, self.child_end
         if k > n:
             return
-        m = len(ends)
+        # an edge of a critical cell is off T, or e(w) with a smaller sibling
+        # of w in the cell: one vertex each (their parents differ), so at
+        # most n - k of those (B_2 of a big tree: no pairs of edges at all)
+        first = {}
+        for r, p in enumerate(par):
+            if p >= 0 and p not in first:
+                first[p] = r
+        off = [e for e in range(len(ends)) if child[e] < 0]
+        needy = [e for e in range(len(ends)) if child[e] >= 0 and first[par[child[e]]] != child[e]]
+        cand = sorted([(e, 0) for e in off] + [(e, 1) for e in needy])
 
-        def edge_sets(start, chosen, used):
+        def edge_sets(start, chosen, used, need):
             if len(chosen) == k:
                 yield tuple(chosen), used
                 return
-            for e in range(start, m):
+            for t in range(start, len(cand)):
+                e, d = cand[t]
+                if need + d > n - k:
+                    continue
                 a, b = ends[e]
                 if a in used or b in used:
                     continue
-                yield from edge_sets(e + 1, chosen + [e], used | {a, b})
+                yield from edge_sets(t + 1, chosen + [e], used | {a, b}, need + d)
 
-        for es, anchors in edge_sets(0, [], frozenset()):
+        for es, anchors in edge_sets(0, [], frozenset(), 0):
             for S in self._blocked_sets(anchors, n - k):
                 ok = True
                 for e in es:  # every edge must fail to respect the order
@@ -670,10 +682,12 @@ class MorseHomology:
         self.num_basis = len(self._column)
         rows = []
         crit2 = X.critical_cells(2)
+        squares = 0
         for sq in crit2:
             corner = X._norm(X.ends[~x][0] if x < 0 else x for x in sq)
             if X.flow0(corner) not in seen:
                 continue
+            squares += 1
             acc: dict[int, int] = {}
             for f, s in X.boundary(sq):
                 for j, a in X.flow1(f).items():
@@ -686,7 +700,9 @@ class MorseHomology:
             if r:
                 rows.append(r)
         self.rows = rows
-        self.num_critical = (len(seen), len(comp_cells), len(rows))
+        #: critical 0-, 1- and 2-cells of the component
+        self.num_critical = (len(seen), len(comp_cells), squares)
+        self.num_relations = len(rows)
         self.invariants: list[int] = abelian_invariants(self.num_basis, rows)
 
     def _coords(self, chain: dict[int, int]) -> dict[int, int]:
