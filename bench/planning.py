@@ -91,12 +91,18 @@ def crowded() -> None:
     from braidlang.motion import Motion
     cases = [("grid 5x5", grid(5, 5), 1), ("grid 5x5", grid(5, 5), 2), ("grid 5x6", grid(5, 6), 2),
              ("grid 5x8", grid(5, 8), 1), ("petersen", petersen(), 1), ("wheel 12", wheel(12), 1),
-             ("tree 25", random_tree(25, seed=1), 3), ("theta(3,3)", theta(3, 3), 2)]
+             ("tree 25", random_tree(25, seed=1), 3), ("theta(3,3)", theta(3, 3), 2),
+             ("grid 8x8", grid(8, 8), 1), ("grid 8x8", grid(8, 8), 2), ("grid 10x10", grid(10, 10), 3),
+             ("sparse 200", sparse(300, 0), 2)]
     print(f"{'graph':11s} {'V':>4s} {'free':>4s} {'cpu s':>7s}  result")
     for name, G, m in cases:
         k = G.num_vertices - m
         rng = random.Random(1)
         S, T = rng.sample(G.vertices, k), rng.sample(G.vertices, k)
+        if name.startswith("grid") and m == 1:
+            # bipartite with one free vertex: only even permutations are loops
+            # (Wilson); keep the random case solvable by fixing the parity
+            S, T = _even_case(G, S, T)
         t0 = time.process_time()
         try:
             M = plan_motion(G, S, T, ordered=True)
@@ -107,6 +113,19 @@ def crowded() -> None:
             secs = time.process_time() - t0
             res = "PlanningError: " + str(e)[:100]
         print(f"{name:11s} {G.num_vertices:4d} {m:4d} {secs:7.2f}  {res}", flush=True)
+
+
+def _even_case(G: Graph, S: list, T: list) -> tuple[list, list]:
+    """Swap two goals if needed so that, on a bipartite graph with one free
+    vertex, the required permutation is a loop (Wilson's parity condition:
+    the robots' permutation times the free vertex's colour change is even)."""
+    from braidlang.planning import PlanningError as PE, plan_ordered_motion
+    try:
+        plan_ordered_motion(G, S, T, exhaustive_limit=0, search_limit=0)
+    except PE as e:
+        if "parity" in str(e):
+            T = [T[1], T[0]] + T[2:]
+    return S, T
 
 
 def main(argv=None) -> None:

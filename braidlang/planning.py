@@ -1602,6 +1602,10 @@ def _three_cycles(elements: Sequence[_Elt], pairs: int = 250,
     for e in elements:
         add(e)
     short = sorted(elements, key=lambda e: e.length)[:pairs]
+    small = [e for e in _small_supports(short) if len(e.movement()) <= 12]
+    for e in small:
+        add(e)
+    short += small
     for e in short:
         cyc = _cycles_of(e.perm)
         lens = [len(c) for c in cyc]
@@ -1623,6 +1627,40 @@ def _three_cycles(elements: Sequence[_Elt], pairs: int = 250,
                 else:
                     add(a.inverse().then(b.inverse()).then(a).then(b))
     return list(best.values())
+
+
+def _small_supports(elements: Sequence[_Elt], rounds: int = 4, width: int = 40) -> list[_Elt]:
+    """Elements of small support: commutators of elements whose supports
+    overlap move only points near the overlap's boundary (two rotations of
+    cycles sharing a long path commute along it), so a few rounds of
+    commutators, keeping the ``width`` smallest supports, reach supports
+    where :func:`_three_cycles` finds 3-cycles (theta graphs with long paths,
+    where every generator is a long cycle)."""
+    def key(e: _Elt):
+        return (len(e.movement()), e.length)
+
+    pool = sorted(elements, key=key)[:width]
+    seen = {e.perm for e in pool}
+    found: list[_Elt] = []
+    for _ in range(rounds):
+        masks = [sum(1 << j for j in e.movement()) for e in pool]
+        new = []
+        for i in range(len(pool)):
+            for j in range(i + 1, len(pool)):
+                both = masks[i] & masks[j]
+                if not both or masks[i] == both or masks[j] == both:
+                    continue
+                a, b = pool[i], pool[j]
+                c = a.inverse().then(b.inverse()).then(a).then(b)
+                n = len(c.movement())
+                if 0 < n < max(len(a.movement()), len(b.movement())) and c.perm not in seen:
+                    seen.add(c.perm)
+                    new.append(c)
+        if not new:
+            break
+        found += new
+        pool = sorted(pool + new, key=key)[:width]
+    return found
 
 
 def _conjugate(g: _Elt, c: _Elt) -> _Elt:
@@ -1689,6 +1727,70 @@ def _base_three_cycles(orbit: Sequence[int], cycles3, conjugators: Sequence[_Elt
                 heapq.heappush(heap, (nl, y))
         if len(done) == len(O) - 2:
             return u, v, best
+    if mine:
+        return _base_by_states(O, mine, conjugators)
+    return None
+
+
+def _base_by_states(O: set[int], mine, conjugators: Sequence[_Elt], budget: int = 3 * 10 ** 6):
+    """Like :func:`_base_three_cycles` when no conjugators fixing {u, v}
+    spread (u v x) over the orbit (every generator a long cycle through u and
+    v, as on theta graphs): a shortest-word search over all 3-cycles (states
+    up to rotation), conjugation by any element moving the state.  At most
+    ``budget`` conjugations are tried."""
+    import heapq
+    u, v = mine[0][0], mine[0][1]
+
+    def canon(a: int, b: int, c: int) -> tuple[int, int, int]:
+        if a < b and a < c:
+            return a, b, c
+        if b < c:
+            return b, c, a
+        return c, a, b
+
+    best: dict[tuple, _Elt] = {}
+    heap: list = []
+    for a, b, c, t in mine:
+        key = canon(a, b, c)
+        if key not in best or best[key].length > t.length:
+            best[key] = t
+            heapq.heappush(heap, (t.length, key))
+    by_point: dict[int, list[_Elt]] = {}
+    for cj in conjugators:
+        for x in cj.movement():
+            if x in O:
+                by_point.setdefault(x, []).append(cj)
+    g: dict[int, _Elt] = {}
+    done = set()
+    work = 0
+    while heap and len(g) < len(O) - 2 and work < budget:
+        L, key = heapq.heappop(heap)
+        if key in done:
+            continue
+        done.add(key)
+        e = best[key]
+        if u in key and v in key:
+            i = key.index(u)
+            rot = key[i:] + key[:i]
+            x = rot[2] if rot[1] == v else rot[1]
+            if x not in g:
+                g[x] = e if rot[1] == v else e.inverse()
+        seen_c = set()
+        for p in key:
+            for cj in by_point.get(p, ()):
+                if id(cj) in seen_c:
+                    continue
+                seen_c.add(id(cj))
+                work += 1
+                P_ = cj.perm
+                nk = canon(P_[key[0]], P_[key[1]], P_[key[2]])
+                nl = L + 2 * cj.length
+                if nk in done or (nk in best and best[nk].length <= nl):
+                    continue
+                best[nk] = _conjugate(e, cj)
+                heapq.heappush(heap, (nl, nk))
+    if len(g) == len(O) - 2:
+        return u, v, g
     return None
 
 
@@ -1776,7 +1878,8 @@ def _construct(k: int, elements: Sequence[_Elt], target: tuple, label: np.ndarra
         return plan
     cycles3 = _three_cycles(elements)
     conj = sorted(list(elements) + [t[3] for t in cycles3] + list(extra_conjugators),
-                  key=lambda e: e.length)[:3000]
+                  key=lambda e: e.length)[:1500]
+    conj += [e.inverse() for e in conj]
     for r in moved_orbits:
         orbit = [j for j in range(k) if label[j] == r]
         base = _base_three_cycles(orbit, cycles3, conj)
