@@ -40,11 +40,15 @@ True
 """
 from __future__ import annotations
 
+import re
 from bisect import bisect_left
 from typing import Iterable, Sequence
 
 from .graph import Graph, Step
 from .motion import Motion
+
+
+_EDGE_NUMBERS = re.compile(r"(\bedges? )(\d+(?:, \d+)*)")
 
 
 class _Chain:
@@ -101,18 +105,35 @@ class SubdivisionMap:
         drop_v: set[int] = set()
         drop_e: set[int] = set()
         replace: dict[int, tuple[str, str]] = {}
+        long = []
         for edges, s, t in G._chains():
-            L = len(edges)
             if s == t and deg[s] == 2 or deg[s] == 1 and deg[t] == 1:
                 continue  # a whole component (cycle or path): left as it is
             leaf = deg[s] == 1 or deg[t] == 1
             need = n if leaf else n + 1
-            if L <= need:
-                continue
+            if len(edges) > need:
+                long.append((edges, s, t, leaf, need))
+        self.reduces = bool(long)
+        if not self.reduces:
+            self.small = G
+            self.to_big_v = list(range(G.num_vertices))
+            self.to_big_e = list(range(G.num_edges))
+            self._to_small_e = list(range(G.num_edges))
+            return
+        if order is None:
+            from .engine import default_order
+            order = default_order(G)
+        rank = {f: i for i, f in enumerate(order)}
+        for edges, s, t, leaf, need in long:
+            L = len(edges)
             verts = [s]
             for k in edges:
                 verts.append(G.other_end(k, verts[-1]))
-            if deg[s] == 1:  # a leaf chain runs from its inner end to the leaf
+            latest = max(range(L), key=lambda i: rank[edges[i]])
+            # a leaf chain runs from its inner end to the leaf; another chain
+            # so that the edge added last is in the part that is shortened
+            # (then G' is built in G's order: e.g. a cycle still closes last)
+            if deg[s] == 1 or (not leaf and latest < L - 1 - latest):
                 verts.reverse()
                 edges = edges[::-1]
             fwd = [G.ends[k][0] == verts[i] and G.ends[k][1] == verts[i + 1]
@@ -123,19 +144,8 @@ class SubdivisionMap:
             drop_e.update(edges[need:])
             a, b = G.name(verts[need - 1]), G.name(verts[L])
             replace[edges[need - 1]] = (a, b) if fwd[need - 1] else (b, a)
-        self.reduces = bool(self.chains)
-        if not self.reduces:
-            self.small = G
-            self.to_big_v = list(range(G.num_vertices))
-            self.to_big_e = list(range(G.num_edges))
-            self._to_small_e = list(range(G.num_edges))
-            return
         keep_v = [i for i in range(G.num_vertices) if i not in drop_v]
         keep_e = [k for k in range(G.num_edges) if k not in drop_e]
-        if order is None:
-            from .engine import default_order
-            order = default_order(G)
-        rank = {f: i for i, f in enumerate(order)}
         last = {c.edges[c.Lp - 1]: max(c.edges[c.Lp - 1:], key=rank.__getitem__) for c in self.chains}
         H = Graph([G.name(i) for i in keep_v], [replace.get(k, G.edges[k]) for k in keep_e],
                   (Step("from_edges", ()),), origin=[last.get(k, k) for k in keep_e], parent=G)
@@ -320,12 +330,34 @@ class SubdivisionMap:
         return out
 
     # ------------------------------------------------------------ presentations
+    def edge_numbers(self, text: str) -> str:
+        """``text`` with G' edge numbers ("edge 3", "edges 4, 2, 0") as G's
+        (``small.origin``), so that a description made on G' names G's edges;
+        its wording is left alone.
+
+        >>> from braidlang.families import theta
+        >>> S = SubdivisionMap(theta(3).subdivide(8), 2)
+        >>> S.edge_numbers("one robot runs around the cycle closed by edge 8")
+        'one robot runs around the cycle closed by edge 23'
+        """
+        if not self.reduces or not text:
+            return text
+        origin = self.small.origin
+        numbers = re.compile(r"\d+")
+
+        def one(m: "re.Match") -> str:
+            return m.group(1) + numbers.sub(lambda d: str(origin[int(d.group())])
+                                            if int(d.group()) < len(origin) else d.group(), m.group(2))
+
+        return _EDGE_NUMBERS.sub(one, text)
+
     def carry(self, P, base: Iterable | None = None, note: str | None = None):
         """A presentation computed on G' as one on G: generators' motions lifted
         by phi (conjugated by :meth:`settle` when ``base``, a configuration of G,
         is not in phi's image; P must then be based at psi(base)), relators
         unchanged, rewriting = P's rewriting after psi, and a trace line.
-        Generator names and descriptions are kept as they are."""
+        Generator names are kept, and descriptions too but for their edge
+        numbers (:meth:`edge_numbers`)."""
         from .presentation import Generator, Presentation
         G, ordered = self.graph, P.ordered
         if base is None:
@@ -343,7 +375,7 @@ class SubdivisionMap:
             if conj.word:
                 m = Motion(G, big_base, conj.word + m.word + inv.word, ordered, check=False)
             m._end = big_base
-            gens.append(Generator(g.name, m, g.description))
+            gens.append(Generator(g.name, m, self.edge_numbers(g.description)))
         small = P
 
         def rewriter(loop: Motion):
