@@ -130,13 +130,17 @@ def verify(presentation, *, max_cells: int | None = MAX_CELLS, method: str = "mo
     # letters straight into the RAAG pile (is_null_homotopic's test), linear in
     # the total length, without building and re-running a Motion per relator
     # (that was a third of verify() on B_5(K_5))
+    # Free cancellation first, at the junctions of the generators' words only
+    # (each word is reduced already; the rest is copied at C speed): the
+    # generators are conjugates by tree paths from the base, so a third to two
+    # thirds of the letters cancel before the pile, whose push costs a
+    # neighbour scan (B_2 of a 300-edge graph: 4.95 -> 1.65 million pushes).
     from .homotopy import Pile
     words = [list(m.word) for m in motions]
     inverses: dict[int, list[int]] = {}
     bad = []
     for r_i, r in enumerate(P.relators):
-        pile = Pile(graph)
-        push = pile.push
+        reduced: list[int] = []
         for x in _letters(r):
             i = abs(x) - 1
             if x > 0:
@@ -145,8 +149,15 @@ def verify(presentation, *, max_cells: int | None = MAX_CELLS, method: str = "mo
                 w = inverses.get(i)
                 if w is None:
                     w = inverses[i] = [-y for y in reversed(words[i])]
-            for y in w:
-                push(y)
+            j = 0
+            while reduced and j < len(w) and reduced[-1] == -w[j]:
+                reduced.pop()
+                j += 1
+            reduced.extend(w[j:] if j else w)
+        pile = Pile(graph)
+        push = pile.push
+        for y in reduced:
+            push(y)
         if not pile.is_empty():
             bad.append(f"relator {r_i + 1} ({r}) is not null-homotopic")
     report.add("relators are null-homotopic", not bad,
