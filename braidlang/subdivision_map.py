@@ -129,10 +129,14 @@ class SubdivisionMap:
             verts = [s]
             for k in edges:
                 verts.append(G.other_end(k, verts[-1]))
-            latest = max(range(L), key=lambda i: rank[edges[i]])
+            latest = max(range(L), key=lambda i: edges[i])
             # a leaf chain runs from its inner end to the leaf; another chain
-            # so that the edge added last is in the part that is shortened
-            # (then G' is built in G's order: e.g. a cycle still closes last)
+            # so that its last edge by index (the one added last, for a graph
+            # built step by step) is in the part that is shortened: then G' is
+            # built in G's order (a cycle still closes last), and a graph
+            # extended by new edges gets an extended G' (so the engine's memo
+            # carries over; an order would not do: default_order of G + e
+            # differs from G's)
             if deg[s] == 1 or (not leaf and latest < L - 1 - latest):
                 verts.reverse()
                 edges = edges[::-1]

@@ -267,3 +267,18 @@ def test_topological_extension_reuses_memo():
         fresh = braid_group(G2.smallest_subdivision(3), 3, discrete=True)
         assert B2.abelian_invariants() == fresh.abelian_invariants()
         assert B2.simplified().count_homomorphisms("S3") == fresh.simplified().count_homomorphisms("S3")
+
+
+def test_reduced_extension_reuses_memo():
+    # an over-subdivided graph plus an edge: the shortened copies extend each other
+    clear_cache()
+    G = complete_graph(4).subdivide(8)
+    for G2, n in ((G.add_hanging_edge("1", "x"), 3), (G.add_edge("1", "2"), 3)):
+        B1 = braid_group(G, n)
+        B2 = braid_group(G2, n)
+        S1, S2 = B1.notes["subdivision_map"], B2.notes["subdivision_map"]
+        assert S2.small.vertices[:S1.small.num_vertices] == S1.small.vertices
+        E1, E2 = B1.notes["engine"], B2.notes["engine"]
+        assert E2 is not E1 and all(E2.subs.get(k) is v for k, v in E1.subs.items())
+        assert verify(B2.notes["small"]).ok
+        assert B2.abelian_invariants() == braid_group(G2, n, reduce_subdivision=False).abelian_invariants()
