@@ -176,6 +176,8 @@ def winding(graph: Graph, start: int, closed: Sequence[Letter]) -> Winding | Non
         return None
     tail, core = cyclic_split(red)
     base = walk_vertices(graph, start, tail)[-1]
+    if tail and base == start:  # "goes to <start> ... and comes back" says nothing: keep it whole
+        tail, core = [], red
     root, times = primitive_root(core)
     vs = walk_vertices(graph, base, root)[:-1]
     return Winding(tail, base, root, times, len(set(vs)) == len(vs))
@@ -184,22 +186,31 @@ def winding(graph: Graph, start: int, closed: Sequence[Letter]) -> Winding | Non
 def passings(motion: Motion, robots: set[int]) -> Counter:
     """Vertices where two robots of ``robots`` pass each other, with how often.
 
-    A passing at v: a robot arrives at v along an edge a and leaves along
-    another edge b while a second robot is away from v, having last left v
-    along a third edge (so v has degree >= 3: one waits aside, the other goes
-    through).  Per pair of robots and vertex, a passing cancels against the
-    next one when that undoes it (the same robot back from b to a, the other
-    still on the same side): what is counted is the reduced sequence, so a
-    conjugating path and its inverse add nothing."""
+    Seen from a vertex v, each robot is at v or on the side of one edge at v:
+    the edge it last left v by (before its first visit, the edge it first
+    arrives by; a robot that never comes to v is on the side of the first edge
+    of a shortest path from v to it).  For each pair of robots this gives a
+    path of unordered side-pairs; it is reduced (a step and its reversal
+    cancel, so a conjugating path and its inverse add nothing, even when the
+    loop between them exchanges the two robots), and a passing is a robot
+    coming to v from one side and leaving to another while the other robot is
+    away from v on a third side (so v has degree >= 3).
+
+    >>> from braidlang.families import star
+    >>> T = star(3)                      # edges 0: 1-v, 1: v-2, 2: v-3
+    >>> swap = Motion(T, ["1", "2"], [1, 3, -2, -1, -3, 2])
+    >>> passings(swap, {0, 1}), passings(swap * swap.inverse(), {0, 1})
+    (Counter({1: 3}), Counter())
+    """
     g = motion.graph
+    ends = g.ends
+    visits: dict[int, list[tuple[int, int | None]]] = {}  # v -> (robot, edge left by; None: arrival)
+    first_in: dict[tuple[int, int], int] = {}  # (robot, v) -> the edge of its first arrival at v
     pos = list(motion.start_idx)
     where = {v: i for i, v in enumerate(pos)}
-    arrived: list[int | None] = [None] * len(pos)  # edge of each robot's last arrival
-    side: dict[tuple[int, int], int] = {}  # (robot, v) -> edge it last left v by, while away
-    events: dict[tuple[int, int, int], list[tuple]] = {}  # (v, robot, robot) -> reduced events
     for x in motion.word:
         k = abs(x) - 1
-        u, v = g.ends[k]
+        u, v = ends[k]
         if x < 0:
             u, v = v, u
         if u == v:
@@ -207,25 +218,70 @@ def passings(motion: Motion, robots: set[int]) -> Counter:
         r = where.pop(u)
         where[v] = r
         pos[r] = v
-        a = arrived[r]
-        if r in robots and a is not None and a != k:  # r went through u from a to k
-            for y in robots:
-                s = side.get((y, u))
-                if y != r and s is not None and s != a and s != k:
-                    ev = (r, a, k, s)
-                    seq = events.setdefault((u, min(r, y), max(r, y)), [])
-                    if seq and seq[-1] == (r, k, a, s):
-                        seq.pop()
-                    else:
-                        seq.append(ev)
-        side[(r, u)] = k
-        side.pop((r, v), None)  # back at v: no longer away from it
-        arrived[r] = k
+        if r in robots:
+            visits.setdefault(u, []).append((r, k))
+            visits.setdefault(v, []).append((r, None))
+            first_in.setdefault((r, v), k)
     count: Counter = Counter()
-    for (v, _, _), seq in events.items():
-        if seq:
-            count[v] += len(seq)
+    AT = -1
+    for v, seq in visits.items():
+        if len(g.incident[v]) < 3:
+            continue
+        movers = sorted({r for r, _ in seq})
+        side0 = {}
+        for r in robots:
+            if motion.start_idx[r] == v:
+                side0[r] = AT
+            elif (r, v) in first_in:
+                side0[r] = first_in[(r, v)]
+            else:
+                side0[r] = _first_edge(g, v, motion.start_idx[r])
+        for r in movers:
+            for y in robots:
+                if y == r or (y in movers and y < r):
+                    continue
+                state = {r: side0[r], y: side0[y]}
+                path = [tuple(sorted(state.values()))]
+                for z, e in seq:
+                    if z in state:
+                        state[z] = AT if e is None else e
+                        s = tuple(sorted(state.values()))
+                        if len(path) >= 2 and path[-2] == s:
+                            path.pop()
+                        else:
+                            path.append(s)
+                for before, mid, after in zip(path, path[1:], path[2:]):
+                    if AT in mid:
+                        stay = mid[1] if mid[0] == AT else mid[0]
+                        a, b = _other(before, stay), _other(after, stay)
+                        if a is not None and b is not None and a != b and stay not in (a, b):
+                            count[v] += 1
     return count
+
+
+def _other(pair: tuple, x) -> object:
+    """The element of a pair besides one copy of x (None if x is not in it)."""
+    if pair[0] == x:
+        return pair[1]
+    return pair[0] if pair[1] == x else None
+
+
+def _first_edge(g: Graph, v: int, target: int) -> int | None:
+    """The first edge of a shortest path from v to target (None if there is none)."""
+    seen = {v: None}
+    frontier = [v]
+    while frontier:
+        nxt = []
+        for a in frontier:
+            for k in g.incident[a]:
+                b = g.other_end(k, a)
+                if b not in seen:
+                    seen[b] = seen[a] if seen[a] is not None else k
+                    if b == target:
+                        return seen[b]
+                    nxt.append(b)
+        frontier = nxt
+    return None
 
 
 def analyse(motion: Motion) -> Narrative:
@@ -333,12 +389,14 @@ def _cycle_phrase(g: Graph, w: Winding, level: int, edge_base: int, verb: str) -
     vs = walk_vertices(g, w.base, w.root)
     names = [vertex_label(g.vertices[v]) for v in vs]
     es = [abs(x) - 1 + edge_base for x in w.root]
+    # a loop edge's direction is not seen in the vertices: say when it is run backwards
+    shown = [f"{e} backwards" if x < 0 and g.is_loop(abs(x) - 1) else str(e) for e, x in zip(es, w.root)]
     times = _TIMES.get(w.times, f"{w.times} times")
     if len(w.root) == 1 and vs[0] == vs[1]:
         return f"{verb} {times} around the loop edge {es[0]} at {names[0]}"
     shape, prep = ("cycle", "around") if w.simple else ("closed walk", "along")
     if level == 2:
-        return f"{verb} {times} {prep} the {shape} {' - '.join(names)} (edges {', '.join(map(str, es))})"
+        return f"{verb} {times} {prep} the {shape} {' - '.join(names)} (edges {', '.join(shown)})"
     branch = [vertex_label(g.vertices[v]) for v in dict.fromkeys(vs) if len(g.incident[v]) != 2]
     if level == 1 and branch:
         return f"{verb} {times} {prep} a {shape} of {len(es)} edges through {_listing(branch, 1, 3)}"
