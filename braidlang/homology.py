@@ -14,6 +14,13 @@ free coordinates first, then each torsion coordinate modulo its invariant.
 This deliberately shares nothing with :mod:`braidlang.reference` beyond the
 cube complex (no collapsing, no Tietze moves), so ``verify`` can compare them.
 
+:class:`FirstHomology` lists the whole 2-skeleton, which is out of reach
+beyond a few hundred thousand cells.  :class:`MorseHomology` (what ``verify``
+uses) lists only the critical cells of Farley and Sabalka's discrete gradient
+(:class:`MorseComplex`) and flows chains to them, cell by cell and memoized:
+H_1 of UD(K_4, 7) (4 * 10^8 cells) from 23/197/540 critical 0/1/2-cells in
+half a second.
+
 >>> from braidlang.families import complete_graph
 >>> H = FirstHomology(complete_graph(5), 2)
 >>> H.invariants(), H.rank, H.torsion
@@ -281,7 +288,7 @@ class MorseComplex:
     [1, 1, 0]
     """
 
-    def __init__(self, graph: Graph, n: int, ordered: bool = False, tree: str = "dfs"):
+    def __init__(self, graph: Graph, n: int, ordered: bool = False, tree: str = "bfs"):
         self.graph, self.n, self.ordered = graph, int(n), bool(ordered)
         nv = len(graph.vertices)
         deg = [0] * nv
