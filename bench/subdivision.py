@@ -19,8 +19,8 @@ are the best of 3 cold runs.
 
 ``incremental``: graphs built by construction steps, then one more step; the
 second braid_group after the first (the engine's memo and the subdivision
-reused) against the same call with every cache cleared.  CPU time
-(time.process_time) throughout: the machine is shared.
+reused) against the same call with every cache cleared, best of 3 each.
+CPU time (time.process_time) throughout: the machine is shared.
 """
 from __future__ import annotations
 
@@ -129,13 +129,16 @@ def incremental_table() -> None:
     for name, G, step in cases:
         G2 = step(G)
         for n in (2, 3, 4):
-            clear()
-            B1 = braid_group(G, n)
-            B2, ti = clock(braid_group, G2, n)
+            times = []
+            for _ in range(REPEAT):
+                clear()
+                B1 = braid_group(G, n)
+                B2, ti = clock(braid_group, G2, n)
+                times.append(ti)
+            ti = min(times)
             E1, E2 = B1.notes["engine"], B2.notes["engine"]
             reused = E2 is not E1 and all(E2.subs.get(k) is v for k, v in E1.subs.items())
-            clear()
-            B3, tf = clock(braid_group, G2, n)
+            B3, tf = best(braid_group, G2, n)
             same = "=" if B2.abelian_invariants() == B3.abelian_invariants() else "DIFFERENT"
             print(f"{name:24s} {n:2d} {ti:10.3f}s {tf:8.3f}s {tf / max(ti, 1e-4):6.1f} "
                   f"{'yes' if reused else 'no':>6s} {B2.graph.num_vertices:>3d}/{B2.graph.num_edges:<4d} "
