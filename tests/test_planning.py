@@ -616,3 +616,238 @@ def test_ordered_orbit_obstruction_for_many_robots():
     from braidlang.planning import plan_ordered_motion
     with pytest.raises(PlanningError, match="can never reach its goal"):
         plan_ordered_motion(G, start, goal, search_limit=0)
+
+
+# ------------- ordered planning: the constructive decision (issue 6, part 2)
+#
+# Independent facts used below: a goal reached by a random ordered walk from
+# the start is feasible by construction; Wilson (1974): on a 2-connected graph
+# that is not a cycle, with one free vertex at the same place in start and
+# goal, the reachable permutations are all of them if the graph is not
+# bipartite (and not theta_0), exactly the even ones if it is;
+# Kornhauser-Miller-Spirakis (1984): with two or more free vertices every
+# permutation is reachable there.
+
+def generalized_petersen(n: int, k: int) -> Graph:
+    vs = [f"o{i}" for i in range(n)] + [f"i{i}" for i in range(n)]
+    es = [(f"o{i}", f"o{(i + 1) % n}") for i in range(n)] + [(f"o{i}", f"i{i}") for i in range(n)]
+    es += [(f"i{i}", f"i{(i + k) % n}") for i in range(n)]
+    return Graph.from_edges(vs, es)
+
+
+def random_walk_goal(G: Graph, start: list, steps: int, rng: random.Random) -> list:
+    """Robots moved at random (a robot next to a free vertex steps into it):
+    an ordered configuration reachable from ``start``."""
+    pos = [G.index(v) for v in start]
+    at = {p: r for r, p in enumerate(pos)}
+    nbrs = [sorted({G.other_end(k, i) for k in G.incident[i]} - {i}) for i in range(G.num_vertices)]
+    free = [v for v in range(G.num_vertices) if v not in at]
+    for _ in range(steps):
+        i = rng.randrange(len(free))
+        h = free[i]
+        occ = [u for u in nbrs[h] if u in at]
+        if not occ:
+            continue
+        u = rng.choice(occ)
+        r = at.pop(u)
+        at[h] = r
+        pos[r] = h
+        free[i] = u
+    return [G.name(p) for p in pos]
+
+
+def is_even(perm: list) -> bool:
+    seen, parity = set(), 0
+    for j in range(len(perm)):
+        if j not in seen:
+            length = 0
+            while j not in seen:
+                seen.add(j)
+                j = perm[j]
+                length += 1
+            parity ^= (length - 1) & 1
+    return parity == 0
+
+
+def plan_exact(G, S, T):
+    """The constructive decision alone: no swap heuristics' search, no BFS."""
+    from braidlang.planning import plan_ordered_motion
+    return plan_ordered_motion(G, S, T, exhaustive_limit=0, search_limit=0)
+
+
+CROWDED = {
+    "grid5x8": (grid(5, 8), 1), "grid6x7": (grid(6, 7), 2), "wheel40": (wheel(40), 1),
+    "petersen16": (generalized_petersen(16, 2), 1), "petersen20": (generalized_petersen(20, 3), 2),
+    "theta3x12": (theta(3, 12), 1), "theta4x9": (theta(4, 9), 2), "tree45": (random_tree(45, seed=4), 2),
+}
+
+
+@pytest.mark.parametrize("name", sorted(CROWDED))
+def test_crowded_reachable_goals_get_valid_motions(name):
+    """30-60 robots and 1-2 free vertices: goals reached by random walks are
+    planned, the motion is valid (no collision) and puts each robot at its goal."""
+    G, m = CROWDED[name]
+    k = G.num_vertices - m
+    assert 30 <= k <= 60
+    rng = random.Random(len(name))
+    for _ in range(2):
+        S = rng.sample(G.vertices, k)
+        T = random_walk_goal(G, S, 3000, rng)
+        check_ordered(G, plan_exact(G, S, T), S, T)
+
+
+@pytest.mark.parametrize("name", ["grid5x8", "wheel40", "petersen16", "petersen20", "theta3x12",
+                                  "theta4x9", "grid6x7"])
+def test_crowded_permutations_follow_wilson_and_kms(name):
+    """Robots permuted among their own places: feasible exactly as Wilson's and
+    Kornhauser-Miller-Spirakis' theorems say, with the named obstruction."""
+    G, m = CROWDED[name]
+    bipartite = nx.is_bipartite(simple_nx(G))
+    k = G.num_vertices - m
+    rng = random.Random(7)
+    S = rng.sample(G.vertices, k)
+    for trial in range(3):
+        perm = list(range(k))
+        rng.shuffle(perm)
+        T = [S[perm[i]] for i in range(k)]
+        if m == 1 and bipartite and not is_even(perm):
+            with pytest.raises(PlanningError, match="wrong parity"):
+                plan_exact(G, S, T)
+        else:
+            check_ordered(G, plan_exact(G, S, T), S, T)
+
+
+def caterpillar(n: int) -> Graph:
+    edges = [(f"s{i}", f"s{i + 1}") for i in range(n - 1)] + [(f"s{i}", f"l{i}") for i in range(n)]
+    return Graph.from_edges([f"s{i}" for i in range(n)] + [f"l{i}" for i in range(n)], edges)
+
+
+def test_crowded_tree_robots_cannot_pass():
+    """A caterpillar (a spine with a leaf at every spine vertex), two free
+    vertices at the junction s1: robots trade places only near it, so the
+    robots at the two ends never meet.  Checked against BFS in OD on a short
+    caterpillar, then on one with 38 robots."""
+    def swapped(S, a, b):
+        T = list(S)
+        i, j = T.index(a), T.index(b)
+        T[i], T[j] = T[j], T[i]
+        return T
+
+    small = caterpillar(4)
+    S = [v for v in small.vertices if v not in ("s1", "l1")]
+    reach = _reachable_od(small, tuple(small.index(v) for v in S))
+    for a, b in combinations(S, 2):
+        T = swapped(S, a, b)
+        if tuple(small.index(v) for v in T) in reach:
+            check_ordered(small, plan_exact(small, S, T), S, T)
+        else:
+            with pytest.raises(PlanningError, match="can never reach its goal"):
+                plan_exact(small, S, T)
+    G = caterpillar(20)
+    S = [v for v in G.vertices if v not in ("s1", "l1")]
+    with pytest.raises(PlanningError, match="can never reach its goal"):
+        plan_exact(G, S, swapped(S, "l19", "s0"))
+    T = swapped(S, "s0", "s2")  # through s1 and l1
+    check_ordered(G, plan_exact(G, S, T), S, T)
+
+
+def test_crowded_bipartite_one_free_single_exchange_is_impossible():
+    """Wilson's parity: 47 robots on the 6 x 8 grid with one free vertex; one
+    exchange (odd) is impossible, a 3-cycle (even) is planned."""
+    G = grid(6, 8)
+    S = list(G.vertices[:47])
+    with pytest.raises(PlanningError, match="wrong parity"):
+        plan_exact(G, S, [S[1], S[0]] + S[2:])
+    T = [S[1], S[2], S[0]] + S[3:]
+    check_ordered(G, plan_exact(G, S, T), S, T)
+
+
+def test_loop_elements_words_realise_their_permutations():
+    """Every loop, 3-cycle and base element carries a word; running the word
+    from the goal set moves the robots exactly by the element's permutation."""
+    from braidlang import planning as P
+    for G, m in [(grid(5, 8), 1), (theta(3, 7), 1), (random_tree(30, seed=2), 2)]:
+        net = P._net(G)
+        N = G.num_vertices
+        C = sorted(random.Random(1).sample(range(N), N - m))
+        slot = {c: j for j, c in enumerate(C)}
+
+        def perm_of(e):
+            word = P._expand(e.node)
+            end = P._run_ordered(net, C, word)
+            Motion(G, C, word, ordered=True, check=True)  # no collisions
+            return tuple(slot[p] for p in end)
+
+        local = P._local_loops(net, np.arange(N), C)
+        group = P._goal_loop_group(net, np.arange(N), C, 10 ** 5, chain=False)
+        pool = [P._Elt(p, ("L", w), len(w)) for p, w in group.pool]
+        for e in local + pool[:30]:
+            assert perm_of(e) == e.perm
+        cyc = P._three_cycles(local + pool)
+        for a, b, c, e in cyc[:30]:
+            assert perm_of(e) == e.perm
+            assert (e.perm[a], e.perm[b], e.perm[c]) == (b, c, a)
+            assert sum(1 for j, x in enumerate(e.perm) if j != x) == 3
+        label = P._orbit_labels(len(C), (e.perm for e in pool))
+        for r in set(label.tolist()):
+            orbit = [j for j in range(len(C)) if label[j] == r]
+            if len(orbit) < 3 or not cyc:
+                continue
+            conj = sorted(local + pool, key=lambda e: e.length)[:300]
+            base = P._base_three_cycles(orbit, cyc, conj + [e.inverse() for e in conj])
+            assert base is not None
+            u, v, g = base
+            assert set(g) == set(orbit) - {u, v}
+            for x in list(g)[:10]:
+                p = perm_of(g[x])
+                assert (p[u], p[v], p[x]) == (v, x, u) and g[x].perm == p
+
+
+def test_crowded_decision_agrees_with_the_group_order():
+    """The 3 x 4 grid with one free vertex (11 robots, bipartite): the
+    Schreier-Sims order of the loop group is 11!/2 and the constructive
+    decision accepts exactly the even permutations, with valid words."""
+    from braidlang import planning as P
+    G = grid(3, 4)
+    C = list(range(11))
+    assert P._goal_loop_group(P._net(G), np.arange(12), C, 10 ** 6).order() == 39916800 // 2
+    rng = random.Random(3)
+    S = [G.vertices[i] for i in C]
+    for _ in range(6):
+        perm = list(range(11))
+        rng.shuffle(perm)
+        T = [S[perm[i]] for i in range(11)]
+        if is_even(perm):
+            check_ordered(G, plan_exact(G, S, T), S, T)
+        else:
+            with pytest.raises(PlanningError, match="wrong parity"):
+                plan_exact(G, S, T)
+
+
+@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.integers(0, 10 ** 6), st.sampled_from(["grid", "wheel", "petersen", "tree", "theta", "sparse"]),
+       st.integers(1, 2))
+def test_random_walk_goals_are_always_planned(seed, family, m):
+    """Hypothesis: any goal reachable by a random walk on a crowded graph of
+    20-45 vertices is planned by the constructive decision (never
+    "undecided", never a false "no")."""
+    rng = random.Random(seed)
+    if family == "grid":
+        G = grid(rng.randint(4, 6), rng.randint(5, 7))
+    elif family == "wheel":
+        G = wheel(rng.randint(20, 40))
+    elif family == "petersen":
+        G = generalized_petersen(rng.randint(10, 20), rng.choice([2, 3]))
+    elif family == "tree":
+        G = random_tree(rng.randint(20, 40), seed=seed)
+    elif family == "theta":
+        G = theta(rng.randint(3, 4), rng.randint(4, 10))
+    else:
+        nv = rng.randint(20, 40)
+        es = [(str(rng.randrange(i)), str(i)) for i in range(1, nv)]
+        es += [(str(a), str(b)) for a, b in (rng.sample(range(nv), 2) for _ in range(nv // 3))]
+        G = Graph.from_edges([str(i) for i in range(nv)], es)
+    k = G.num_vertices - m
+    S = rng.sample(G.vertices, k)
+    T = random_walk_goal(G, S, 2000, rng)
+    check_ordered(G, plan_exact(G, S, T), S, T)
