@@ -282,3 +282,21 @@ def test_reduced_extension_reuses_memo():
         assert E2 is not E1 and all(E2.subs.get(k) is v for k, v in E1.subs.items())
         assert verify(B2.notes["small"]).ok
         assert B2.abelian_invariants() == braid_group(G2, n, reduce_subdivision=False).abelian_invariants()
+
+
+def test_order_one_robot_and_disconnected():
+    G = theta(3).subdivide(6)
+    order = list(range(G.num_edges))[::-1]
+    B = braid_group(G, 3, order=order)
+    assert any(line.startswith(TRACE) for line in B.trace) and verify(B).ok
+    assert B.abelian_invariants() == braid_group(G, 3, order=order,
+                                                 reduce_subdivision=False).abelian_invariants()
+    # one robot: B_1 = pi_1 G is free of rank beta_1
+    assert braid_group(G, 1).abelian_invariants() == [0, 0]
+    # a disconnected graph: the default distribution and a given base stay in their components
+    D = Graph.from_edges(list("vabcxyz"), [("v", "a"), ("v", "b"), ("v", "c"), ("x", "y"), ("y", "z"),
+                                           ("z", "x")]).subdivide(6)
+    for base in (None, ["e3.5", "e4.5", "e0.5"]):
+        B = braid_group(D, 3, base=base)
+        U = braid_group(D, 3, base=base, reduce_subdivision=False)
+        assert B.abelian_invariants() == U.abelian_invariants() and verify(B).ok
