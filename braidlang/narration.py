@@ -31,6 +31,7 @@ turns them into at most about 200 characters, summarising when needed.
 """
 from __future__ import annotations
 
+import heapq
 import re
 from collections import Counter
 from dataclasses import dataclass, field
@@ -115,19 +116,23 @@ class Winding:
 class Narrative:
     """What a motion does, robot by robot (robot i starts at ``start[i]``).
 
-    ``cycles``: the permutation's cycles of length >= 2 (robot indices, each
-    robot followed by the one whose start it reaches); ``around[c]``: the
-    combined closed walk of cycle c as a :class:`Winding` (None when it is
-    null-homotopic); ``passing[c]``: vertices where two robots of cycle c pass
-    each other (one waits aside while the other goes through; see
-    :func:`passings`), most often first; ``winds``: robot -> :class:`Winding`
-    for returning robots whose walk is not null-homotopic; ``aside``: robots that move and return along a
-    null-homotopic walk; ``still``: robots that never move; ``elsewhere``: for
-    a motion that is not a loop, robots that end away from their start at a
-    vertex no robot started at (or anywhere, if ordered); ``null_homotopic``:
-    whether the loop is null-homotopic, when no robot path already shows it
-    is not; ``aside_passing``: then, if it is not, where the robots of
-    ``aside`` pass each other."""
+    - ``cycles``: the permutation's cycles of length >= 2 (robot indices, each
+      robot followed by the one whose start it reaches);
+    - ``around[c]``: the combined closed walk of cycle c as a :class:`Winding`
+      (None when it is null-homotopic in the graph);
+    - ``passing[c]``: vertices where two robots of cycle c pass each other (one
+      waits aside while the other goes through; see :func:`passings`), the
+      most frequent first;
+    - ``winds``: robot -> :class:`Winding`, for robots that come back along a
+      walk that is not null-homotopic;
+    - ``aside``: robots that move and come back along a null-homotopic walk;
+    - ``still``: robots that never move;
+    - ``elsewhere``: robots that end neither at their start nor (unordered) at
+      another robot's start: only in a motion that is not a loop;
+    - ``null_homotopic``: for a loop in which no robot's own path shows that it
+      is not null-homotopic, whether it is; ``aside_passing``: then, if it is
+      not, where the robots of ``aside`` pass each other.
+    """
 
     graph: Graph
     ordered: bool
@@ -227,7 +232,9 @@ def passings(motion: Motion, robots: set[int]) -> Counter:
     for v, seq in visits.items():
         if len(g.incident[v]) < 3:
             continue
-        movers = sorted({r for r, _ in seq})
+        mine: dict[int, list[int]] = {}  # robot -> its positions in seq
+        for i, (r, _) in enumerate(seq):
+            mine.setdefault(r, []).append(i)
         side0 = {}
         for r in robots:
             if motion.start_idx[r] == v:
@@ -236,20 +243,20 @@ def passings(motion: Motion, robots: set[int]) -> Counter:
                 side0[r] = first_in[(r, v)]
             else:
                 side0[r] = _first_edge(g, v, motion.start_idx[r])
-        for r in movers:
+        for r in sorted(mine):
             for y in robots:
-                if y == r or (y in movers and y < r):
+                if y == r or (y in mine and y < r):
                     continue
                 state = {r: side0[r], y: side0[y]}
                 path = [tuple(sorted(state.values()))]
-                for z, e in seq:
-                    if z in state:
-                        state[z] = AT if e is None else e
-                        s = tuple(sorted(state.values()))
-                        if len(path) >= 2 and path[-2] == s:
-                            path.pop()
-                        else:
-                            path.append(s)
+                for i in heapq.merge(mine[r], mine.get(y, ())):
+                    z, e = seq[i]
+                    state[z] = AT if e is None else e
+                    s = tuple(sorted(state.values()))
+                    if len(path) >= 2 and path[-2] == s:
+                        path.pop()
+                    else:
+                        path.append(s)
                 for before, mid, after in zip(path, path[1:], path[2:]):
                     if AT in mid:
                         stay = mid[1] if mid[0] == AT else mid[0]
@@ -469,7 +476,8 @@ def _clauses(N: Narrative, edge_base: int) -> list[_Clause]:
     def still(level: int, rs: list[int], alone: bool) -> str:
         where = [at[r] for r in rs]
         if alone:  # nobody moves
-            return f"no robot moves: the robots stay at {', '.join(where)}"
+            return ("no robot moves: the robot stays at " if len(rs) == 1 else
+                    "no robot moves: the robots stay at ") + ", ".join(where)
         if len(rs) == 1:
             return (f"robot {rs[0] + 1} stays at {where[0]}" if N.ordered
                     else f"the other robot stays at {where[0]}")

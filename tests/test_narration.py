@@ -273,7 +273,7 @@ def check(m: Motion, text: str, base: int = 0) -> dict:
             claimed["aside"] |= set(rs)
             continue
         x = re.fullmatch(r"(?:the other robot stays at|the others stay at|robots? [\d, and]+(?: and \d+ more)? "
-                         r"stays? at|no robot moves: the robots stay at) (?P<list>.+)", c)
+                         r"stays? at|no robot moves: the robots? stays? at) (?P<list>.+)", c)
         if x:
             for r in robots_of(x["list"]):
                 assert not steps[r], f"the robot at {start[r]} moves"
