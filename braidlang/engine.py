@@ -247,6 +247,8 @@ def _remove(x: Config, a: int) -> Config:
 def _walk_split(S: "SplitSub", start: Config, letters: Sequence[int]) -> tuple[Word, Config]:
     """``Sub.walk`` for a split sub, with the pass-through jump and the memo
     inlined (this loop is where the engine spends its time)."""
+    if not letters:
+        return (), start
     ends = S.engine.graph.ends
     x = start
     out: list[int] = []
@@ -457,7 +459,7 @@ class SplitSub(Sub):
 
     walk = _walk_split
 
-    def __init__(self, engine, vset, eset, k):
+    def __init__(self, engine, vset, eset, k, gens_only: bool = False):
         super().__init__(engine, vset, eset, k)
         g = engine.graph
         rank = engine.rank
@@ -485,7 +487,10 @@ class SplitSub(Sub):
                 if t:
                     # the root space's factor is taken raw: its generators are this
                     # sub's first generators unchanged, so steps pass through
-                    get = engine.sub if (d == root and t == k) else engine.fsub
+                    if d == root and t == k:
+                        get = engine.rsub if gens_only else engine.sub
+                    else:
+                        get = engine.fsub
                     factors.append(get(comps[ci][0], comps[ci][1], t))
                     fcomp.append(ci)
             spaces[d] = _Space(d, factors, fcomp)
@@ -501,7 +506,7 @@ class SplitSub(Sub):
             factors, fcomp = [], []
             for ci, t in enumerate(d):
                 if t:
-                    factors.append(engine.fsub(ycomps[ci][0], ycomps[ci][1], t))
+                    factors.append(engine.ysub(ycomps[ci][0], ycomps[ci][1], t, vset, eset))
                     fcomp.append(ci)
             ys.append(_Space(d, factors, fcomp))
         # graph of components: Y_b joins the space of c_b + u to that of c_b + v
@@ -601,12 +606,11 @@ class SplitSub(Sub):
                 continue
             Xu, Xv = spaces[au], spaces[av]
             cu, cv = _insert(Y.base, u), _insert(Y.base, v)
-            loop = (Xu.T + self._xpath(Xu, cu) + (e + 1,) + inverse_word(self._xpath(Xv, cv))
-                    + inverse_word(Xv.T))
+            mid = self._xpath(Xu, cu) + (e + 1,) + inverse_word(self._xpath(Xv, cv))
             Y.goff = len(self.gens)
-            self.gens.append(reduce_word(loop))
+            self.gens.append(reduce_word(Xu.T + mid + inverse_word(Xv.T)))
             self.descs.append(self._stable_description(Y, ycomps))
-            self.gstruct.append((Xu, Xv, self._xpath(Xu, cu) + (e + 1,) + inverse_word(self._xpath(Xv, cv))))
+            self.gstruct.append((Xu, Xv, mid))
         if engine.normalize:
             # the RAAG normal form of a loop is a homotopic loop (MATH.md 6) and a
             # valid motion (it only commutes steps of different robots on disjoint
@@ -616,6 +620,11 @@ class SplitSub(Sub):
             G = engine.graph
             self.gens = [Pile(G).extend(w).normal_form() if len(w) > 8 else w for w in self.gens]
             self.gstruct = [None] * len(self.gens)
+        self.info["gens_only"] = gens_only
+        if gens_only:
+            self.info.update(vertex_spaces=len(self.vs), edge_spaces=len(ys), cylinder_relators=0,
+                             stable_letters=sum(1 for Y in ys if Y.goff >= 0))
+            return
         # relators
         rels = self.rels
         for X in self.vs:
@@ -809,17 +818,24 @@ class SplitSub(Sub):
                 R = R.chain[d] if d >= 0 else R.bottom
         if not isinstance(R, SplitSub):
             return self.walk(start, R.path(xs))
+        key = (id(R), xs, start)
+        got = self.gmemo.get(key)
+        if got is not None:
+            return got
         X = R.vs_of[R._dist(xs)]
         w, cur = self._walk_T(X, start)
         if len(X.factors) == 1:
             w2, cur = self._walk_path(X.factors[0], xs, cur)
-            return (reduce_word(w + w2) if w else w2), cur
-        out = list(w)
-        co = R.comp_of
-        for f, ci in zip(X.factors, X.fcomp):
-            w2, cur = self._walk_path(f, tuple(y for y in xs if co[y] == ci), cur)
-            out.extend(w2)
-        return reduce_word(out), cur
+            got = (reduce_word(w + w2) if w else w2), cur
+        else:
+            out = list(w)
+            co = R.comp_of
+            for f, ci in zip(X.factors, X.fcomp):
+                w2, cur = self._walk_path(f, tuple(y for y in xs if co[y] == ci), cur)
+                out.extend(w2)
+            got = reduce_word(out), cur
+        self.gmemo[key] = got
+        return got
 
     def _kind(self, comps, ycomps) -> str:
         g = self.engine.graph
@@ -930,6 +946,8 @@ class Engine:
         for i, f in enumerate(self.order):
             self.rank[f] = i
         self.subs: dict = _subs if _subs is not None else {}
+        self.gsubs: dict = {}  # generators-only subproblems (rsub)
+        self.extended = False  # made by extend(): see ysub
         self._short: dict = {}
         self.short = False
         self.bar = None  # a progress bar (braidlang.progress) advanced per new subproblem
@@ -950,6 +968,8 @@ class Engine:
         # a copy: two different extensions of one graph must not share entries
         E = Engine(graph, self.order + list(range(m, graph.num_edges)),
                    simplify_factors=self.simplify_factors, _subs=dict(self.subs))
+        E.gsubs = dict(self.gsubs)
+        E.extended = True
         if "normal_forms" in self.__dict__:  # motions of the old edges stay valid
             E.__dict__["normal_forms"] = dict(self.__dict__["normal_forms"])
         return E
@@ -970,21 +990,23 @@ class Engine:
         return got[1]
 
     def components(self, vset: frozenset, eset: frozenset) -> list[tuple[frozenset, frozenset]]:
-        g = self.graph
+        inc, ends = self.graph.incident, self.graph.ends
         seen: set[int] = set()
         out = []
         for r in sorted(vset):
             if r in seen:
                 continue
             seen.add(r)
-            cv, ce = [r], set()
+            cv, ce = [r], []
             stack = [r]
             while stack:
                 i = stack.pop()
-                for f in g.incident[i]:
+                for f in inc[i]:
                     if f in eset:
-                        ce.add(f)
-                        j = g.other_end(f, i)
+                        ce.append(f)
+                        a, j = ends[f]
+                        if j == i:
+                            j = a
                         if j not in seen:
                             seen.add(j)
                             cv.append(j)
@@ -997,22 +1019,53 @@ class Engine:
         key = (vset, eset, k)
         s = self.subs.get(key)
         if s is None:
-            if k > len(vset):
-                raise ValueError(f"{k} robots do not fit on {len(vset)} vertices")
-            g = self.graph
-            if k == 0 or (not eset) or (k == len(vset) and not any(g.ends[f][0] == g.ends[f][1]
-                                                                    for f in eset)):
-                s = PointSub(self, vset, eset, k)
-            elif k == 1:
-                s = GraphSub(self, vset, eset, k)
-            elif self.paths and _is_path(self, vset, eset):
-                s = PathSub(self, vset, eset, k)
-            else:
-                s = SplitSub(self, vset, eset, k)
-            self.subs[key] = s
-            if self.bar is not None:
-                self.bar.advance()
+            s = self.subs[key] = self._new(vset, eset, k, False)
         return s
+
+    def _new(self, vset: frozenset, eset: frozenset, k: int, gens_only: bool) -> Sub:
+        if k > len(vset):
+            raise ValueError(f"{k} robots do not fit on {len(vset)} vertices")
+        g = self.graph
+        if k == 0 or (not eset) or (k == len(vset) and not any(g.ends[f][0] == g.ends[f][1]
+                                                                for f in eset)):
+            s = PointSub(self, vset, eset, k)
+        elif k == 1:
+            s = GraphSub(self, vset, eset, k)
+        elif self.paths and _is_path(self, vset, eset):
+            s = PathSub(self, vset, eset, k)
+        else:
+            s = SplitSub(self, vset, eset, k, gens_only)
+        if self.bar is not None:
+            self.bar.advance()
+        return s
+
+    def rsub(self, vset: frozenset, eset: frozenset, k: int) -> Sub:
+        """The subproblem with its base, tree paths and raw generators only
+        (no relators, no step words) unless it is already computed in full."""
+        key = (vset, eset, k)
+        s = self.subs.get(key)
+        if s is None:
+            s = self.gsubs.get(key)
+            if s is None:
+                s = self._new(vset, eset, k, True)
+                if isinstance(s, SplitSub):
+                    self.gsubs[key] = s
+                else:  # points, graphs and segments are complete anyway
+                    self.subs[key] = s
+        return s
+
+    def ysub(self, vset: frozenset, eset: frozenset, k: int, pv: frozenset, pe: frozenset):
+        """An edge-space factor of the subproblem on (pv, pe): Tietze-simplified
+        (:meth:`fsub`), except at the top of an extended engine (:meth:`extend`),
+        where the edge spaces of the new edge are the only new subproblems and
+        are taken generators-only (:meth:`rsub`): only a generating set of an
+        edge group enters the amalgamation relators, so their own cylinder
+        walks are skipped, at the price of a few more top-level generators to
+        walk.  From scratch that trade is a loss (B_6(K_4) 0.49 -> 0.56 s,
+        measured), in an extension a gain (grid 4x5, n = 3: 8x -> 10x)."""
+        if self.extended and len(pe) == self.graph.num_edges and (vset, eset, k) not in self.subs:
+            return self.rsub(vset, eset, k)
+        return self.fsub(vset, eset, k)
 
     def fsub(self, vset: frozenset, eset: frozenset, k: int) -> "Sub | Simplified":
         """The subproblem as a factor of a bigger one: Tietze-simplified (when

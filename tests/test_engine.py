@@ -270,6 +270,59 @@ def test_incremental_extension_reuses_memo():
     assert len(fresh.gens) == B2.num_generators
 
 
+def _incremental_cases():
+    # (graph, robots, new edge): a multi-edge, a chord, an edge between far
+    # vertices, a hanging edge to a new vertex; n = 2, 3, 4
+    sq = Graph.from_edges("abcde", [("a", "b"), ("b", "c"), ("c", "d"), ("d", "a"), ("a", "e")])
+    return [(complete_graph(4).subdivide(2), 3, lambda G: G.add_edge("1", "e0.1")),
+            (wheel(4).subdivide(2), 3, lambda G: G.add_edge("h", "e1.1")),
+            (sq, 3, lambda G: G.add_edge("e", "c")),
+            (cycle(6), 4, lambda G: G.add_edge("1", "4")),
+            (star(4), 3, lambda G: G.add_edge("1", "2")),
+            (complete_graph(4).subdivide(2), 2, lambda G: G.add_hanging_edge("e0.1", "x"))]
+
+
+@pytest.mark.parametrize("G, n, extend", _incremental_cases())
+def test_incremental_update_against_oracle_and_from_scratch(G, n, extend):
+    """A one-edge extension reuses the memo (the new edge's edge spaces taken
+    generators-only, Engine.ysub): the presentation is checked against the
+    oracle (valid loops, null-homotopic relators, H_1, rewriting) and against
+    the engine from scratch."""
+    clear_cache()
+    E1 = braid_group(G, n, discrete=True).notes["engine"]
+    G2 = extend(G)
+    P = check_against_oracle(G2, n, rewrite_all=False)
+    E = P.notes["engine"]
+    assert E.extended and all(E.subs[k] is v for k, v in E1.subs.items())
+    clear_cache()
+    Q = braid_group(G2, n, discrete=True)
+    assert not Q.notes["engine"].extended
+    assert Q.abelian_invariants() == P.abelian_invariants()
+
+
+def test_structured_walks_equal_flat_walks():
+    """The cylinder relators walk generators by their structure (conjugator,
+    inner generator) with memoized conjugators: the words must be those of
+    the flat walk of the generator's letters (free reduction aside)."""
+    from braidlang.engine import SplitSub, reduce_word
+    clear_cache()
+    E = Engine(complete_graph(4).smallest_subdivision(4))
+    top = E.connected(4)
+    checked = 0
+    for S in list(E.subs.values()):
+        if not isinstance(S, SplitSub):
+            continue
+        for Y in S.ys:
+            cu = tuple(sorted(Y.base + (S.u,)))
+            for s in Y.factors:
+                for j, gw in enumerate(s.gens):
+                    flat, end = S.walk(cu, gw)
+                    assert end == cu
+                    assert reduce_word(S._walk_gen(s, j, cu)) == flat
+                    checked += 1
+    assert checked > 20 and top.gens
+
+
 def test_default_order_follows_history_and_grows_trees():
     G = Graph.segment("a", "v", "b").add_hanging_edge("v", "c").close_cycle("a", "c")
     assert default_order(G) == [0, 1, 2, 3]
