@@ -276,7 +276,10 @@ class MorseComplex:
     that has w in place of e(w), if w exists; otherwise *critical*.  Loops,
     multiple edges and edges outside T are never order-respecting.  Ordered
     cells are paired as their unordered images, each robot keeping its
-    label (the pairing lifts through the covering OD -> UD).
+    label (the pairing lifts through the covering OD -> UD).  Farley and
+    Sabalka prove the pairing acyclic (a discrete gradient) for a tree
+    numbered this way; for forests of multigraphs tests/test_verify.py checks
+    it cell by cell, and a closed path met while flowing raises.
 
     Cells are tuples of *items* in the numbering of T: a vertex is its
     preorder rank r >= 0, an edge k is ``~k``; sorted for UD, one per robot
