@@ -263,9 +263,10 @@ def _eliminate_units(rows: list[dict[int, int]], ncols: int
 class MorseComplex:
     """Farley-Sabalka's discrete gradient on ``UD(G, n)`` (``OD`` if ordered).
 
-    Fix a spanning forest T of G, rooted at a vertex of least degree in each
-    component and numbered in depth-first preorder (so a parent comes before
-    its children and each subtree is an interval); e(v) is the edge of T from
+    Fix a spanning forest T of G, breadth-first from a vertex of least degree
+    in each component (``tree="dfs"``: depth-first; fewer critical cells but
+    flows 2-3x longer), numbered in depth-first preorder of T (so a parent
+    comes before its children and each subtree is an interval); e(v) is the edge of T from
     v to its parent.  In a cell, a vertex v is *blocked* if it is a root or its
     parent is occupied (a vertex of the cell or an end of one of its edges); an
     edge is *order-respecting* if it is e(w) for some w and no vertex u of the
