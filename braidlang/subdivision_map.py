@@ -89,7 +89,8 @@ class SubdivisionMap:
     the chain and its origin is the one of those G edges that comes last in
     ``order`` (default: the engine's default order of G), because the walk
     exists in G only from then on.  ``small.parent`` is G, so the engine's
-    default order of G' follows G's.
+    default order of G' follows G's (but carry motions with :meth:`lift`, not
+    ``Motion.embed``, which would not expand a shortened chain's last edge).
 
     >>> from braidlang.families import star
     >>> S = SubdivisionMap(star(3).subdivide(6), 3)      # each leg needs 3 edges
