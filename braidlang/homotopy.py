@@ -70,8 +70,29 @@ class Pile:
             self.size += 1
 
     def extend(self, word: Sequence[int]) -> "Pile":
+        # push() inlined: verify() runs millions of letters through here
+        stacks, nbrs, neighbours = self.stacks, self._nbrs, self.neighbours
+        size = self.size
         for x in word:
-            self.push(x)
+            if x > 0:
+                k, s = x - 1, 1
+            else:
+                k, s = -x - 1, -1
+            col = stacks[k]
+            nb = nbrs[k]
+            if nb is None:
+                nb = neighbours(k)
+            if col and col[-1] == -s:
+                col.pop()
+                for j in nb:
+                    stacks[j].pop()
+                size -= 1
+            else:
+                col.append(s)
+                for j in nb:
+                    stacks[j].append(0)
+                size += 1
+        self.size = size
         return self
 
     def is_empty(self) -> bool:
