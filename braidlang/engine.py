@@ -72,6 +72,24 @@ def reduce_word(letters: Iterable[int]) -> Word:
     return tuple(free_reduce(letters))
 
 
+def join(*words: Sequence[int]) -> Word:
+    """The free reduction of a product of freely reduced words: letters cancel
+    only at the junctions, so the words are copied whole (a letter-by-letter
+    reduction of every product was a sixth of an incremental update).
+
+    >>> join((1, 2, 3), (-3, -2, 4), (-4,))
+    (1,)
+    """
+    out: list[int] = []
+    for w in words:
+        i, n = 0, len(w)
+        while i < n and out and out[-1] == -w[i]:
+            out.pop()
+            i += 1
+        out.extend(w[i:] if i else w)
+    return tuple(out)
+
+
 def inverse_word(w: Sequence[int]) -> Word:
     return tuple(-x for x in reversed(w))
 
@@ -650,7 +668,7 @@ class SplitSub(Sub):
                     else:
                         wu, _ = self.walk(cu, short[j])
                         wv, _ = self.walk(cv, short[j])
-                    r = reduce_word(wu + t + inverse_word(wv) + tinv)
+                    r = join(wu, t, inverse_word(wv), tinv)
                     if r:
                         rels.append(r)
                         self.info["cylinder_relators"] += 1
@@ -679,12 +697,12 @@ class SplitSub(Sub):
             wu, xu = self._walk_T(Xu, x)
             wm, _ = self.walk(xu, mid)
             wv, _ = self._walk_T(Xv, x)
-            w = reduce_word(wu + wm + inverse_word(wv))
+            w = join(wu, wm, inverse_word(wv))
         else:
             X, s2, j2 = st
             if X.T:
                 wT, x1 = self._walk_T(X, x)
-                w = reduce_word(wT + self._walk_gen(s2, j2, x1) + inverse_word(wT)) if wT else \
+                w = join(wT, self._walk_gen(s2, j2, x1), inverse_word(wT)) if wT else \
                     self._walk_gen(s2, j2, x1)
             else:
                 w = self._walk_gen(s2, j2, x)
@@ -703,7 +721,7 @@ class SplitSub(Sub):
             P, mid = X.tpar
             wp, xp = self._walk_T(P, x)
             wm, xm = self.walk(xp, mid)
-            got = self.gmemo[key] = (reduce_word(wp + wm) if wp else wm, xm)
+            got = self.gmemo[key] = (join(wp, wm) if wp else wm, xm)
         return got
 
     def _dist(self, x: Config) -> tuple:
@@ -794,17 +812,17 @@ class SplitSub(Sub):
             return t
         w1 = self._walk_space_path(Y, c, self.ycomp_of, _insert(Y.base, self.u))
         w2 = self._walk_space_path(Y, c, self.ycomp_of, _insert(Y.base, self.v))
-        return reduce_word(inverse_word(w1) + t + w2)
+        return join(inverse_word(w1), t, w2)
 
     def _walk_space_path(self, Y: "_Space", c: Config, co: dict, start: Config) -> Word:
         """The walk here, from ``start``, of the tree path of the product space Y
         to c (factor by factor, see :meth:`_walk_path`)."""
-        out: list[int] = []
+        parts = []
         cur = start
         for s, ci in zip(Y.factors, Y.fcomp):
             w, cur = self._walk_path(s, tuple(y for y in c if co[y] == ci), cur)
-            out.extend(w)
-        return reduce_word(out)
+            parts.append(w)
+        return parts[0] if len(parts) == 1 else join(*parts)
 
     def _walk_path(self, s, xs: Config, start: Config) -> tuple[Word, Config]:
         """The walk here, from ``start`` (s's base plus robots waiting
@@ -826,14 +844,14 @@ class SplitSub(Sub):
         w, cur = self._walk_T(X, start)
         if len(X.factors) == 1:
             w2, cur = self._walk_path(X.factors[0], xs, cur)
-            got = (reduce_word(w + w2) if w else w2), cur
+            got = (join(w, w2) if w else w2), cur
         else:
-            out = list(w)
+            parts = [w]
             co = R.comp_of
             for f, ci in zip(X.factors, X.fcomp):
                 w2, cur = self._walk_path(f, tuple(y for y in xs if co[y] == ci), cur)
-                out.extend(w2)
-            got = reduce_word(out), cur
+                parts.append(w2)
+            got = join(*parts), cur
         self.gmemo[key] = got
         return got
 
@@ -946,6 +964,9 @@ class Engine:
         for i, f in enumerate(self.order):
             self.rank[f] = i
         self.subs: dict = _subs if _subs is not None else {}
+        # (edge, other end) at each vertex, for the component searches
+        self.nbrs = [[(f, graph.other_end(f, i)) for f in graph.incident[i]]
+                     for i in range(graph.num_vertices)]
         self.gsubs: dict = {}  # generators-only subproblems (rsub)
         self.extended = False  # made by extend(): see ysub
         self._short: dict = {}
@@ -990,7 +1011,7 @@ class Engine:
         return got[1]
 
     def components(self, vset: frozenset, eset: frozenset) -> list[tuple[frozenset, frozenset]]:
-        inc, ends = self.graph.incident, self.graph.ends
+        nbrs = self.nbrs
         seen: set[int] = set()
         out = []
         for r in sorted(vset):
@@ -1000,13 +1021,9 @@ class Engine:
             cv, ce = [r], []
             stack = [r]
             while stack:
-                i = stack.pop()
-                for f in inc[i]:
+                for f, j in nbrs[stack.pop()]:
                     if f in eset:
                         ce.append(f)
-                        a, j = ends[f]
-                        if j == i:
-                            j = a
                         if j not in seen:
                             seen.add(j)
                             cv.append(j)
