@@ -195,11 +195,13 @@ def passings(motion: Motion, robots: set[int]) -> Counter:
     the edge it last left v by (before its first visit, the edge it first
     arrives by; a robot that never comes to v is on the side of the first edge
     of a shortest path from v to it).  For each pair of robots this gives a
-    path of unordered side-pairs; it is reduced (a step and its reversal
-    cancel, so a conjugating path and its inverse add nothing, even when the
-    loop between them exchanges the two robots), and a passing is a robot
-    coming to v from one side and leaving to another while the other robot is
-    away from v on a third side (so v has degree >= 3).
+    path of unordered side-pairs (a robot coming back to v along another edge
+    than it left by first changes side); it is reduced (a step and its
+    reversal cancel, so a conjugating path and its inverse add nothing, even
+    when the loop between them exchanges the two robots), and a passing left
+    in it is a robot arriving at v along one edge and, as the pair's next
+    move, leaving along another, while the other robot is away from v on the
+    side of a third edge (so v has degree >= 3).
 
     >>> from braidlang.families import star
     >>> T = star(3)                      # edges 0: 1-v, 1: v-2, 2: v-3
@@ -209,7 +211,7 @@ def passings(motion: Motion, robots: set[int]) -> Counter:
     """
     g = motion.graph
     ends = g.ends
-    visits: dict[int, list[tuple[int, int | None]]] = {}  # v -> (robot, edge left by; None: arrival)
+    visits: dict[int, list[tuple[int, int, bool]]] = {}  # v -> (robot, edge, arriving?) in time order
     first_in: dict[tuple[int, int], int] = {}  # (robot, v) -> the edge of its first arrival at v
     pos = list(motion.start_idx)
     where = {v: i for i, v in enumerate(pos)}
@@ -224,8 +226,8 @@ def passings(motion: Motion, robots: set[int]) -> Counter:
         where[v] = r
         pos[r] = v
         if r in robots:
-            visits.setdefault(u, []).append((r, k))
-            visits.setdefault(v, []).append((r, None))
+            visits.setdefault(u, []).append((r, k, False))
+            visits.setdefault(v, []).append((r, k, True))
             first_in.setdefault((r, v), k)
     count: Counter = Counter()
     AT = -1
@@ -233,7 +235,7 @@ def passings(motion: Motion, robots: set[int]) -> Counter:
         if len(g.incident[v]) < 3:
             continue
         mine: dict[int, list[int]] = {}  # robot -> its positions in seq
-        for i, (r, _) in enumerate(seq):
+        for i, (r, _, _) in enumerate(seq):
             mine.setdefault(r, []).append(i)
         side0 = {}
         for r in robots:
@@ -248,17 +250,27 @@ def passings(motion: Motion, robots: set[int]) -> Counter:
                 if y == r or (y in mine and y < r):
                     continue
                 state = {r: side0[r], y: side0[y]}
-                path = [tuple(sorted(state.values()))]
-                for i in heapq.merge(mine[r], mine.get(y, ())):
-                    z, e = seq[i]
-                    state[z] = AT if e is None else e
+                path = [(tuple(sorted(state.values())), 0)]  # reduced, with the time of each state
+                t = 0
+
+                def go(z: int, side: int) -> None:
+                    nonlocal t
+                    t += 1
+                    state[z] = side
                     s = tuple(sorted(state.values()))
-                    if len(path) >= 2 and path[-2] == s:
+                    if len(path) >= 2 and path[-2][0] == s:
                         path.pop()
                     else:
-                        path.append(s)
-                for before, mid, after in zip(path, path[1:], path[2:]):
-                    if AT in mid:
+                        path.append((s, t))
+
+                for i in heapq.merge(mine[r], mine.get(y, ())):
+                    z, e, arriving = seq[i]
+                    if arriving and state[z] != e:
+                        go(z, e)  # it went round off v to the side it now arrives from
+                    go(z, AT if arriving else e)
+                for (before, _), (mid, t1), (after, t2) in zip(path, path[1:], path[2:]):
+                    # only a direct pass: the arrival at v and the very next move of the pair
+                    if AT in mid and t2 == t1 + 1:
                         stay = mid[1] if mid[0] == AT else mid[0]
                         a, b = _other(before, stay), _other(after, stay)
                         if a is not None and b is not None and a != b and stay not in (a, b):
@@ -453,8 +465,11 @@ def _clauses(N: Narrative, edge_base: int) -> list[_Clause]:
         groups: dict[str, list[int]] = {}  # tersest: robots with alike walks together
         for i, w in N.winds.items():
             groups.setdefault(_cycle_phrase(g, w, 0, edge_base, "run"), []).append(i)
-        return "; ".join(f"{who(rs[0])} {ph.replace('run ', 'runs ', 1)}" if len(rs) == 1
+        text = "; ".join(f"{who(rs[0])} {ph.replace('run ', 'runs ', 1)}" if len(rs) == 1
                          else f"{many(rs, 2)} each {ph}" for ph, rs in groups.items())
+        if len(text) <= LIMIT // 2:
+            return text
+        return f"{many(list(N.winds), 1)} each come back along a walk that is not null-homotopic"
 
     def away(level: int, rs: list[int]) -> str:
         ends = _listing([vertex_label(g.vertices[N.end[r]]) for r in rs], level)
@@ -523,7 +538,7 @@ def _fit(clauses: list[_Clause], limit: int) -> str:
         c.level -= 1
     if len(join(clauses)) <= limit:
         return join(clauses)
-    kept = list(clauses)
+    kept = [c for c in clauses if c.text()]
     while len(kept) > 1 and len(join(kept)) + len("; and more") > limit:
         kept.pop()
     return join(kept) + "; and more"

@@ -252,7 +252,8 @@ def check(m: Motion, text: str, base: int = 0) -> dict:
                 assert bool(x["via"]) == bool(x["back"])
             claimed["wind"].add(r)
             continue
-        x = re.fullmatch(rf"{GROUP} each run (?:{SUMMARY}|{LOOPEDGE})", c)
+        x = re.fullmatch(rf"{GROUP} each (?:run (?:{SUMMARY}|{LOOPEDGE})|come back along a walk that is "
+                         r"not null-homotopic)", c)
         if x:
             for r in robots_of(x["list"]):
                 assert end[r] == start[r] and not trivial_in_free_group(g, steps[r])
