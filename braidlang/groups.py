@@ -2,8 +2,8 @@
 
 ``braid_group(G, n)`` is the topological group ``pi_1 UC(G, n)``, computed on
 ``G.smallest_subdivision(n)`` (MATH.md 2; for a graph built by construction
-steps from one computed recently, a sufficient subdivision extending that
-one's, so that the engine's memo is reused); the presentation's ``graph`` is
+steps, the subdivision of the graph before the last step extended by the new
+edges when that is sufficient, so that the engine's memo is reused); the presentation's ``graph`` is
 that subdivided copy, and its trace says so.  ``braid_group(G, n,
 discrete=True)`` is exactly ``pi_1 UD(G, n)`` of the given graph.  Either way,
 when the graph is sufficiently subdivided but has chains longer than MATH.md 2
@@ -256,36 +256,66 @@ def _prepare(graph: Graph, n: int, discrete: bool, order):
     return H, order, notes
 
 
-# recent (graph, n, subdivision) of topological groups: a graph built from one
-# of them by construction steps gets a subdivision extending that one's
-_SUBDIVISIONS: list[tuple[Graph, int, Graph]] = []
-_SUBDIVISIONS_MAX = 8
+# the subdivision a graph with construction history gets, per (graph, n): a
+# function of the history alone (never of what was computed before), cached so
+# that G + e extends G's without replaying G's whole history
+_SUBDIVISIONS: dict[tuple, tuple[Graph, bool]] = {}
+_SUBDIVISIONS_MAX = 64
+# vertices and edges each construction step adds (graph.py: steps only append)
+_STEP_SIZES = {"segment": lambda a: (len(a), max(len(a) - 1, 0)), "add_vertex": lambda a: (1, 0),
+               "add_hanging_edge": lambda a: (1, 1), "stretch_hanging_edge": lambda a: (1, 1),
+               "close_cycle": lambda a: (0, 1), "add_edge": lambda a: (0, 1)}
+
+
+def _history_prefixes(graph: Graph) -> list[Graph]:
+    """The graphs after each construction step, last = ``graph``; a
+    ``from_edges`` step (or any unknown one) starts the list."""
+    out = [graph]
+    nv, ne = graph.num_vertices, graph.num_edges
+    for j in range(len(graph.steps) - 1, 0, -1):
+        size = _STEP_SIZES.get(graph.steps[j].kind)
+        if size is None:
+            break
+        dv, de = size(graph.steps[j].args)
+        nv, ne = nv - dv, ne - de
+        out.append(Graph(graph.vertices[:nv], graph.edges[:ne], graph.steps[:j]))
+    return out[::-1]
 
 
 def _subdivision(graph: Graph, n: int) -> tuple[Graph, bool]:
     """The subdivision to compute the topological group on, and whether it
-    extends a recent one: for ``G.add_edge(...)`` (any construction steps
-    after G's) it is G's subdivision with only the new edges subdivided, when
-    that is sufficient, so that ``engine_for`` reuses G's memo (the smallest
-    subdivision of G + e does not extend G's: new vertices come first);
-    otherwise ``graph.smallest_subdivision(n)``."""
-    for G0, n0, H0 in reversed(_SUBDIVISIONS):
-        if n0 == n and G0 == graph and G0.steps == graph.steps:
-            return H0, False
-    found, extended = None, False
-    for G0, n0, H0 in reversed(_SUBDIVISIONS):
-        k = len(G0.steps)
-        if n0 != n or len(graph.steps) <= k or graph.steps[:k] != G0.steps:
-            continue
-        found = extended_subdivision(G0, H0, graph, n)
-        if found is not None:
-            extended = True
+    extends the one of the graph before the last construction step.  Along
+    the history, each step's graph gets the previous step's subdivision with
+    only the new edges subdivided, when that is sufficient
+    (:func:`extended_subdivision`), so that ``engine_for`` reuses the memo of
+    ``G`` for ``G.add_edge(...)`` (the smallest subdivision of G + e does not
+    extend G's: new vertices come first); otherwise, and for a graph given by
+    its edges, ``smallest_subdivision(n)``.  The choice depends on the graph
+    and its history only, so the same input always gives the same group."""
+    def key(G: Graph) -> tuple:
+        return (G.vertices, G.edges, G.steps, n)
+
+    hit = _SUBDIVISIONS.get(key(graph))
+    if hit is not None:
+        return hit
+    prefixes = _history_prefixes(graph)
+    start = 0
+    for i in range(len(prefixes) - 1, -1, -1):
+        if key(prefixes[i]) in _SUBDIVISIONS:
+            start = i
             break
-    if found is None:
-        found = graph.smallest_subdivision(n)
-    _SUBDIVISIONS.append((graph, n, found))
-    del _SUBDIVISIONS[:-_SUBDIVISIONS_MAX]
-    return found, extended
+    if key(prefixes[start]) in _SUBDIVISIONS:
+        H, _ = _SUBDIVISIONS[key(prefixes[start])]
+    else:
+        H = prefixes[0].smallest_subdivision(n)
+        _SUBDIVISIONS[key(prefixes[0])] = (H, False)
+    for P, Q in zip(prefixes[start:], prefixes[start + 1:]):
+        X = extended_subdivision(P, H, Q, n)
+        H = X if X is not None else Q.smallest_subdivision(n)
+        _SUBDIVISIONS[key(Q)] = (H, X is not None)
+    while len(_SUBDIVISIONS) > _SUBDIVISIONS_MAX:
+        del _SUBDIVISIONS[next(iter(_SUBDIVISIONS))]
+    return _SUBDIVISIONS.get(key(graph), (H, False))
 
 
 def _ocomponents(E, n: int):

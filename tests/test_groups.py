@@ -105,3 +105,19 @@ def test_presentation_metadata_and_rewriting():
 def test_slow_cases_cube_method_dispatch():
     R = braid_group(star(3), 2, method="cube")
     assert R.abelian_invariants() == [0]
+
+
+def test_topological_subdivision_depends_on_the_graph_only():
+    # G + e sits on the same subdivision whether or not B_n(G) was computed first
+    from braidlang import groups
+    from braidlang.families import wheel
+    G = wheel(5)
+    Ge = G.add_hanging_edge("1", "x")
+    groups._SUBDIVISIONS.clear()
+    fresh = braid_group(Ge, 3)
+    groups._SUBDIVISIONS.clear()
+    braid_group(G, 3)
+    after = braid_group(Ge, 3)
+    assert fresh.graph == after.graph and fresh.graph.is_sufficiently_subdivided(3)
+    assert after.abelian_invariants() == fresh.abelian_invariants()
+    assert any("extends" in line for line in after.trace)

@@ -61,6 +61,11 @@ def test_engine_matches_reference_and_verifies(name, G, n, discrete):
     if n > H.num_vertices:
         pytest.skip("UD empty")
     P = pure_braid_group(G, n, discrete=discrete)
+    if not discrete:
+        # a graph built by steps sits on its history's subdivision (groups._subdivision)
+        assert P.graph.is_sufficiently_subdivided(n)
+        assert P.graph.num_edges >= H.num_edges and P.graph.betti_number() == G.betti_number()
+        H = P.graph
     assert P.ordered and P.graph == H and all(g.motion.ordered for g in P.generators)
     rep = verify(P)
     assert rep.ok, str(rep)
