@@ -561,6 +561,22 @@ def narrate(motion: Motion, origin: str | None = None, *, edge_base: int = 0,
     return f"{text} [{origin}]" if origin else text
 
 
+def narrate_generator(gen, *, edge_base: int = 0, limit: int = LIMIT) -> str:
+    """The sentence for a :class:`~braidlang.presentation.Generator`: its loop
+    narrated, with the engine's description (less its "wait at" claims) as the
+    origin; a generator without a motion keeps its description.
+
+    >>> from braidlang.families import star
+    >>> from braidlang.presentation import Generator
+    >>> m = Motion(star(3), ["1", "2"], [1, 3, -2, -1, -3, 2])
+    >>> narrate_generator(Generator("g1", m, "two robots swap at v using edges 2, 1, 0"))
+    'the robots at 1 and 2 exchange places, passing at v [two robots swap at v using edges 2, 1, 0]'
+    """
+    if getattr(gen, "motion", None) is None:
+        return gen.description
+    return narrate(gen.motion, provenance(gen.description) or None, edge_base=edge_base, limit=limit)
+
+
 _WAIT = re.compile(r"(;\s*|,?\s+while\s+)(the other robots|the others|robots)\b[^;()]*?\bwait\b( at [^;()]*)?")
 
 

@@ -15,7 +15,7 @@ from braidlang.graph import Graph
 from braidlang.homotopy import is_null_homotopic
 from braidlang.motion import Motion
 from braidlang.narration import (LIMIT, analyse, cyclic_split, free_reduce, narrate,
-                                 primitive_root, provenance)
+                                 narrate_generator, primitive_root, provenance)
 from braidlang.planning import plan_motion
 
 
@@ -519,6 +519,27 @@ def test_random_ordered_loops_are_narrated_truly(m):
     assert len(narrate(m)) <= LIMIT + 20
 
 
+@st.composite
+def crowded_loops(draw, ordered=False):
+    """More robots and longer walks, so that sentences must be summarised."""
+    nv = draw(st.integers(8, 14))
+    G = random_multigraph(nv, draw(st.integers(nv - 1, nv + 8)), seed=draw(st.integers(0, 10 ** 6)))
+    n = draw(st.integers(3, min(9, nv - 2)))
+    start = draw(st.permutations(list(G.vertices)))[:n]
+    w = Motion.random_walk(G, start, draw(st.integers(0, 150)), seed=draw(st.integers(0, 10 ** 6)),
+                           ordered=ordered)
+    return w * plan_motion(G, w.end, w.start, ordered=ordered)
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.booleans().flatmap(lambda o: crowded_loops(ordered=o)))
+def test_summarised_sentences_stay_short_and_true(m):
+    check_complete(m, narrate(m, limit=10 ** 6))
+    short = narrate(m)
+    assert len(short) <= LIMIT
+    check(m, short.removesuffix("; and more"))
+
+
 # ----------------------------------------------------------- generators
 FAMILY = [("K4", complete_graph(4)), ("K5", complete_graph(5)), ("K33", complete_bipartite_graph(3, 3)),
           ("theta4", theta(4)), ("star5", star(5)), ("grid33", grid(3, 3))]
@@ -532,7 +553,7 @@ def _check_group(B):
         short = narrate(m)
         assert len(short) <= LIMIT
         check(m, short.removesuffix("; and more"))  # summaries make fewer claims, all true
-        assert narrate(m, provenance(gen.description)).endswith("]")
+        assert narrate_generator(gen) == f"{short} [{provenance(gen.description)}]"
 
 
 @pytest.mark.parametrize("name, G", FAMILY)
