@@ -84,48 +84,62 @@ def run(family: str, l: int, n: int, methods, ordered: bool, seed: int = 0) -> N
               f"{ratio:7.3f}   (bound {lb}, {tlb:.2f} s)", flush=True)
 
 
+def walk_goal(G: Graph, S: list, steps: int, rng: random.Random) -> list:
+    """A goal reachable from S: robots step at random into free neighbours."""
+    pos = [G.index(v) for v in S]
+    at = {p: r for r, p in enumerate(pos)}
+    nbrs = [sorted({G.other_end(k, i) for k in G.incident[i]} - {i}) for i in range(G.num_vertices)]
+    free = [v for v in range(G.num_vertices) if v not in at]
+    for _ in range(steps):
+        i = rng.randrange(len(free))
+        occ = [u for u in nbrs[free[i]] if u in at]
+        if occ:
+            u = rng.choice(occ)
+            r = at.pop(u)
+            at[free[i]] = r
+            pos[r] = free[i]
+            free[i] = u
+    return [G.name(p) for p in pos]
+
+
 def crowded() -> None:
     """Random ordered problems with few free vertices, where swap loops lack
-    room; decided by search, the group of loops or its obstructions."""
+    room; decided by search or by the group of loops (local loops, orbits,
+    parities, 3-cycles; the exact generators where local loops fail).  Goals
+    are random ("rand"; on a bipartite graph with one free vertex an odd one
+    is impossible, Wilson, and is then also rerun with two goals exchanged,
+    "even") or reached by 10^5 random moves ("walk")."""
     from braidlang.families import grid, petersen, random_tree, theta, wheel
     from braidlang.motion import Motion
     cases = [("grid 5x5", grid(5, 5), 1), ("grid 5x5", grid(5, 5), 2), ("grid 5x6", grid(5, 6), 2),
              ("grid 5x8", grid(5, 8), 1), ("petersen", petersen(), 1), ("wheel 12", wheel(12), 1),
              ("tree 25", random_tree(25, seed=1), 3), ("theta(3,3)", theta(3, 3), 2),
              ("grid 8x8", grid(8, 8), 1), ("grid 8x8", grid(8, 8), 2), ("grid 10x10", grid(10, 10), 3),
-             ("sparse 200", sparse(300, 0), 2)]
-    print(f"{'graph':11s} {'V':>4s} {'free':>4s} {'cpu s':>7s}  result")
+             ("sparse 200", sparse(300, 0), 2), ("theta(3,20)", theta(3, 20), 1),
+             ("tree 300", random_tree(300, seed=2), 2)]
+    print(f"{'graph':11s} {'V':>4s} {'free':>4s} {'goal':>4s} {'cpu s':>7s}  result")
     for name, G, m in cases:
         k = G.num_vertices - m
         rng = random.Random(1)
         S, T = rng.sample(G.vertices, k), rng.sample(G.vertices, k)
-        if name.startswith("grid") and m == 1:
-            # bipartite with one free vertex: only even permutations are loops
-            # (Wilson); keep the random case solvable by fixing the parity
-            S, T = _even_case(G, S, T)
-        t0 = time.process_time()
-        try:
-            M = plan_motion(G, S, T, ordered=True)
-            secs = time.process_time() - t0
-            assert Motion(G, S, M.word, ordered=True).end == tuple(T)
-            res = f"{len(M)} moves (bound {ordered_lower_bound(G, S, T)})"
-        except PlanningError as e:
-            secs = time.process_time() - t0
-            res = "PlanningError: " + str(e)[:100]
-        print(f"{name:11s} {G.num_vertices:4d} {m:4d} {secs:7.2f}  {res}", flush=True)
-
-
-def _even_case(G: Graph, S: list, T: list) -> tuple[list, list]:
-    """Swap two goals if needed so that, on a bipartite graph with one free
-    vertex, the required permutation is a loop (Wilson's parity condition:
-    the robots' permutation times the free vertex's colour change is even)."""
-    from braidlang.planning import PlanningError as PE, plan_ordered_motion
-    try:
-        plan_ordered_motion(G, S, T, exhaustive_limit=0, search_limit=0)
-    except PE as e:
-        if "parity" in str(e):
-            T = [T[1], T[0]] + T[2:]
-    return S, T
+        runs = [("rand", T)]
+        if name.startswith(("sparse", "tree")):
+            runs.append(("walk", walk_goal(G, S, 10 ** 5, random.Random(2))))
+        while runs:
+            kind, T = runs.pop(0)
+            t0 = time.process_time()
+            try:
+                M = plan_motion(G, S, T, ordered=True)
+                secs = time.process_time() - t0
+                assert Motion(G, S, M.word, ordered=True).end == tuple(T)
+                lb = ordered_lower_bound(G, S, T)
+                res = f"{len(M)} moves (bound {lb}, {len(M) / max(lb, 1):.0f}x)"
+            except PlanningError as e:
+                secs = time.process_time() - t0
+                res = "PlanningError: " + str(e)[:110]
+                if "parity" in str(e) and kind == "rand":
+                    runs.append(("even", [T[1], T[0]] + T[2:]))
+            print(f"{name:11s} {G.num_vertices:4d} {m:4d} {kind:>4s} {secs:7.2f}  {res}", flush=True)
 
 
 def main(argv=None) -> None:

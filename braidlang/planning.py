@@ -478,21 +478,27 @@ def plan_ordered_motion(G: Graph, start: Iterable, goal: Iterable, method: str =
       two chosen robots there.  Leaf by leaf along a spanning tree of these
       transpositions every robot reaches its goal.  If they do not suffice
       (crowded graphs), a BFS of at most min(20000, ``search_limit``) ordered
-      states (optimal when it succeeds), then the exact decision: the group of loops at the goal set
-      is computed (Schreier generators of the unordered configuration graph,
-      whose configurations are the sets of free vertices, and Schreier-Sims;
-      see :func:`_group_word`); the robots' permutation after an unordered
-      plan is in it iff an ordered motion exists, and a word for it (short
-      transversal words by Minkwitz's method) gives the motion.  This runs
-      when there are at most ``group_robots`` robots in the component and
-      at most ``group_limit`` sets of free vertices.  Outside those limits,
-      or if the short words were not all found, necessary conditions read
-      off the same generators (each robot must stay in its orbit; the
-      parities on the orbits must be in the generators' span) may prove that
-      no motion exists; else a BFS of at most ``search_limit`` ordered
-      states decides; beyond it a
-      :class:`PlanningError` says the case is undecided (crowded instances
-      with more than ``group_robots`` robots and only a few free vertices).
+      states (optimal when it succeeds), then the constructive decision by
+      the group of loops at the goal set (:func:`_loop_word`): after an
+      unordered plan the robots stand permuted, and the permutation must be a
+      loop at the goal set.  Local loops Q * L * Q^-1 (Q gathers free vertices
+      at a short cycle or an essential vertex, L moves the robots there) give
+      3-cycles, transpositions and their orbits; a GF(2) combination fixes the
+      parities, and the tokens are put in place one by one with 3-cycles
+      (u v x) conjugated along the orbit.  If local loops do not realise the
+      permutation and there are at most ``group_limit`` sets of free
+      vertices, the generators of all loops (Schreier generators of the
+      configuration graph) decide exactly: a robot outside its orbit or a
+      parity vector outside the generators' span means no motion (the error
+      names it), anything else is built the same way.  Schreier-Sims with
+      Minkwitz words (at most ``group_robots`` robots) is only needed for
+      orbits where no 3-cycle is found (exceptional groups such as Wilson's
+      theta_0).  With more than ``group_limit`` sets of free vertices only
+      loops are available that generate a subgroup (local loops, rotations
+      of cycles, the loops closing in a ball of ``group_limit``
+      configurations): a motion found is correct, but if they fail the
+      answer is "undecided" (see :func:`_loop_word` for when that can
+      happen), after a BFS of at most ``search_limit`` ordered states.
 
     ``ordered_lower_bound`` (the sum of d(start[i], goal[i])) is what the
     moves are measured against; only the exhaustive search is optimal.
@@ -550,7 +556,8 @@ def _ordered_component(net: _Net, c: int, R: list[int], S: list[int], T: list[in
     if fix is not None:
         return word + fix
     # a small search first: optimal, and often enough when swaps fail
-    found = _ordered_search(net, S, T, min(search_limit, 20000))
+    # (states are k-tuples: fewer of them for many robots)
+    found = _ordered_search(net, S, T, min(search_limit, 20000, max(1000, 400000 // k)))
     why = None
     if found == "undecided":
         kind, val = _loop_word(net, Vc, S, T, group_limit, group_robots, R)
@@ -1882,12 +1889,24 @@ def _construct(k: int, elements: Sequence[_Elt], target: tuple, label: np.ndarra
     moved_orbits = sorted({int(label[j]) for j in range(k) if R[j] != j})
     if not moved_orbits:
         return plan
-    cycles3 = _three_cycles(elements)
-    conj = sorted(list(elements) + [t[3] for t in cycles3] + list(extra_conjugators),
-                  key=lambda e: e.length)[:1500]
-    conj += [e.inverse() for e in conj]
+    by_length = sorted(list(elements) + list(extra_conjugators), key=lambda e: e.length)
+    touches = [{int(label[j]) for j in e.movement()} for e in by_length]
     for r in moved_orbits:
         orbit = [j for j in range(k) if label[j] == r]
+        # the shortest elements moving this orbit (others cannot help here),
+        # and for every point of it the few shortest that move it
+        mine, per_point = [], dict.fromkeys(orbit, 0)
+        for e, t in zip(by_length, touches):
+            if r in t:
+                mv = e.movement()
+                if len(mine) < 1000 or any(per_point.get(j, 8) < 8 for j in mv):
+                    mine.append(e)
+                    for j in mv:
+                        if j in per_point:
+                            per_point[j] += 1
+        cycles3 = _three_cycles(mine)
+        conj = sorted(mine + [t[3] for t in cycles3], key=lambda e: e.length)
+        conj += [e.inverse() for e in conj]
         base = _base_three_cycles(orbit, cycles3, conj)
         if base is None:
             return "cover"
@@ -2114,8 +2133,249 @@ def _cycle_rotations(net: _Net, Vc: np.ndarray, C: Sequence[int], max_cycles: in
     return out
 
 
+class _ExactLoops:
+    """All generators of the loops at C (the Schreier generators of a BFS tree
+    of the configuration graph, as :func:`_goal_loop_group`) in arrays: the
+    robots' places per configuration as an int32 matrix and the generators'
+    permutations computed in batches.  About 20x faster and smaller than the
+    tuples of :func:`_goal_loop_group`, so the exact orbits and parity span
+    reach ~10^5-10^6 configurations (10 x 10 grid with 3 free vertices)."""
+
+    def __init__(self, net: _Net, Vc: np.ndarray, C: Sequence[int]):
+        self.net = net
+        self.k = k = len(C)
+        Vset = set(int(v) for v in Vc)
+        holes0 = tuple(sorted(Vset - set(C)))
+        A = net.A
+        nbrs = {v: A.indices[A.indptr[v]:A.indptr[v + 1]].tolist() for v in Vset}
+        index = {holes0: 0}
+        states = [holes0]
+        parent, mover = [-1], [(-1, -1)]  # mover: the robot goes from u to h
+        px, pu, ph, py = [], [], [], []
+        with progress("unordered configurations", total=comb(len(Vc), len(holes0))) as bar:
+            i = 0
+            while i < len(states):
+                H = states[i]
+                for h in H:
+                    for u in nbrs[h]:
+                        if u in H:
+                            continue
+                        Hn = tuple(sorted([x for x in H if x != h] + [u]))
+                        j = index.get(Hn)
+                        if j is None:
+                            index[Hn] = len(states)
+                            states.append(Hn)
+                            parent.append(i)
+                            mover.append((u, h))
+                        elif j < i and not (parent[i] == j and mover[i] == (h, u)):
+                            px.append(i)
+                            pu.append(u)
+                            ph.append(h)
+                            py.append(j)
+                i += 1
+                bar.advance()
+        nS = len(states)
+        pos = np.empty((nS, k), dtype=np.int32)
+        inv = np.full((nS, net.N), -1, dtype=np.int32)
+        pos[0] = C
+        inv[0, list(C)] = np.arange(k)
+        for X in range(1, nS):
+            p = parent[X]
+            u, h = mover[X]
+            pos[X] = pos[p]
+            inv[X] = inv[p]
+            r = inv[p, u]
+            pos[X, r] = h
+            inv[X, u] = -1
+            inv[X, h] = r
+        self.pos, self.inv, self.parent, self.mover = pos, inv, parent, mover
+        self.px, self.pu = np.asarray(px, dtype=np.int64), np.asarray(pu, dtype=np.int32)
+        self.ph, self.py = np.asarray(ph, dtype=np.int32), np.asarray(py, dtype=np.int64)
+
+    def batches(self, size: int = 20000):
+        """(first index, permutations as rows) over all generators."""
+        for a in range(0, len(self.px), size):
+            b = min(a + size, len(self.px))
+            P = self.pos[self.px[a:b]].copy()
+            hit = P == self.pu[a:b, None]
+            P[hit] = np.broadcast_to(self.ph[a:b, None], P.shape)[hit]
+            yield a, np.take_along_axis(self.inv[self.py[a:b]], P.astype(np.int64), axis=1)
+
+    def element(self, i: int) -> _Elt:
+        def tree_word(X: int) -> list[int]:
+            out = []
+            while X > 0:
+                u, h = self.mover[X]
+                out.append(self.net.letters[u * self.net.N + h])
+                X = self.parent[X]
+            out.reverse()
+            return out
+
+        X, Y = int(self.px[i]), int(self.py[i])
+        u, h = int(self.pu[i]), int(self.ph[i])
+        w = tree_word(X) + [self.net.letters[u * self.net.N + h]]
+        w = _reduced(w, tree_word(Y))
+        perm = next(self._one(i))
+        return _Elt(tuple(int(x) for x in perm), ("L", w), len(w))
+
+    def covering(self, per_point: int = 8, first: int = 1000, chunk: int = 5000) -> list[int]:
+        """Indices of generators with short words: the ``first`` shortest and,
+        for every robot, ``per_point`` of the shortest that move it."""
+        depth = np.zeros(len(self.parent), dtype=np.int64)
+        for X in range(1, len(self.parent)):
+            depth[X] = depth[self.parent[X]] + 1
+        order = np.argsort(depth[self.px] + depth[self.py], kind="stable")
+        count = np.zeros(self.k, dtype=np.int64)
+        out: list[int] = []
+        for a in range(0, len(order), chunk):
+            idx = order[a:a + chunk]
+            P = self.pos[self.px[idx]].copy()
+            hit = P == self.pu[idx, None]
+            P[hit] = np.broadcast_to(self.ph[idx, None], P.shape)[hit]
+            B = np.take_along_axis(self.inv[self.py[idx]], P.astype(np.int64), axis=1)
+            moved = B != np.arange(self.k)
+            take = moved.any(axis=1) & ((moved & (count < per_point)).any(axis=1) | (len(out) < first))
+            out += idx[take].tolist()
+            count += moved[take].sum(axis=0)
+            if (count >= per_point).all() and len(out) >= first:
+                break
+        return out
+
+    def elements(self, which: Sequence[int] | None = None) -> list[_Elt]:
+        """The generators that are not the identity (or those numbered
+        ``which``), with their words."""
+        N, letters = self.net.N, self.net.letters
+        cache: dict[int, list[int]] = {0: []}
+
+        def tree_word(X: int) -> list[int]:
+            path = []
+            while X not in cache:
+                path.append(X)
+                X = self.parent[X]
+            w = cache[X]
+            for Y in reversed(path):  # from the deepest known ancestor down
+                u, h = self.mover[Y]
+                w = w + [letters[u * N + h]]
+                cache[Y] = w
+            return w
+
+        ident = tuple(range(self.k))
+        out = []
+        if which is None:
+            rows = ((a + i, row) for a, B in self.batches() for i, row in enumerate(B.tolist()))
+        else:
+            rows = ((int(j), [int(x) for x in next(self._one(int(j)))]) for j in which)
+        for j, row in rows:
+            p = tuple(row)
+            if p == ident:
+                continue
+            u, h = int(self.pu[j]), int(self.ph[j])
+            w = tree_word(int(self.px[j])) + [letters[u * N + h]]
+            w = _reduced(w, tree_word(int(self.py[j])))
+            out.append(_Elt(p, ("L", w), len(w)))
+        return out
+
+    def _one(self, i: int):
+        P = self.pos[self.px[i]].copy()
+        P[P == self.pu[i]] = self.ph[i]
+        yield self.inv[self.py[i], P]
+
+    def orbit_labels(self) -> np.ndarray:
+        k = self.k
+        rows, cols = [np.arange(k)], [np.arange(k)]
+        for _, B in self.batches():
+            r, c = np.nonzero(B != np.arange(k))
+            rows.append(c)
+            cols.append(B[r, c])
+        r, c = np.concatenate(rows), np.concatenate(cols)
+        M = sp.csr_matrix((np.ones(len(r)), (r, c)), shape=(k, k))
+        return connected_components(M, directed=False)[1]
+
+    def sign_vectors(self, label: np.ndarray, B: np.ndarray) -> np.ndarray:
+        """Row i, column o: whether permutation i is odd on orbit o (the number
+        of its cycles there, by pointer doubling to each cycle's least point)."""
+        k = self.k
+        low = np.broadcast_to(np.arange(k), B.shape).copy()
+        P = B.astype(np.int64)
+        for _ in range(max(1, int(k).bit_length())):
+            low = np.minimum(low, np.take_along_axis(low, P, axis=1))
+            P = np.take_along_axis(P, P, axis=1)
+        heads = (low == np.arange(k)).astype(np.int64)
+        norb = int(label.max()) + 1
+        onehot = np.zeros((k, norb), dtype=np.int64)
+        onehot[np.arange(k), label] = 1
+        cycles = heads @ onehot
+        return ((onehot.sum(axis=0) - cycles) % 2).astype(bool)
+
+
+def _exact_decision(net: _Net, Vc: np.ndarray, C: Sequence[int], target: tuple,
+                    have: Sequence[_Elt]):
+    """Orbits and parity span of all loops at C (:class:`_ExactLoops`):
+    ("orbit", slot) or ("parity", None) if ``target`` is not a loop, else
+    ("ok", (label, elements)): the exact orbit labels and a few generators (with
+    words) that join the orbits of ``have`` into the exact ones and span the
+    parities, enough for :func:`_construct`."""
+    ex = _ExactLoops(net, Vc, C)
+    k = ex.k
+    label = ex.orbit_labels()
+    for j, x in enumerate(target):
+        if label[j] != label[x]:
+            return "orbit", j
+    roots = sorted(set(label.tolist()))
+    relabel = {r: i for i, r in enumerate(roots)}
+    lab = np.array([relabel[int(x)] for x in label])
+    bit = {i: i for i in range(len(roots))}
+    want = _sign_vector(target, lab, bit)
+    comp = _orbit_labels(k, (e.perm for e in have)) if have else np.arange(k)
+    parent = list(range(k))
+
+    def find(x: int) -> int:
+        while parent[x] != x:
+            parent[x] = parent[parent[x]]
+            x = parent[x]
+        return x
+
+    for j in range(k):
+        parent[find(j)] = find(int(comp[j]))
+    chosen: list[int] = []
+    basis: dict[int, int] = {}  # leading bit -> vector
+    for a, B in ex.batches():
+        # joins of the orbits so far
+        cj = np.array([find(j) for j in range(k)])
+        joins = np.flatnonzero((cj[B] != cj[None, :]).any(axis=1))
+        for i in joins.tolist():
+            row = B[i]
+            new = False
+            for j in range(k):
+                x, y = find(j), find(int(row[j]))
+                if x != y:
+                    parent[x] = y
+                    new = True
+            if new:
+                chosen.append(a + i)
+        sv = ex.sign_vectors(lab, B)
+        rows, first = np.unique(sv, axis=0, return_index=True)
+        for row, i in zip(rows, first.tolist()):
+            v = int.from_bytes(np.packbits(row, bitorder="little").tobytes(), "little")
+            while v:
+                h = v.bit_length() - 1
+                if h not in basis:
+                    basis[h] = v
+                    chosen.append(a + i)
+                    break
+                v ^= basis[h]
+    v = want
+    while v:
+        h = v.bit_length() - 1
+        if h not in basis:
+            return "parity", None
+        v ^= basis[h]
+    return "ok", (lab, ex.elements(sorted(set(chosen) | set(ex.covering()))))
+
+
 def _loop_word(net: _Net, Vc: np.ndarray, S: Sequence[int], T: Sequence[int], limit: int,
-               group_robots: int = 32, R: Sequence[int] | None = None):
+               group_robots: int = 32, R: Sequence[int] | None = None,
+               exact_cells: int = 4 * 10 ** 7):
     """The ordered motion from S to T by the group of loops at the goal set:
     ("word", letters), ("no", reason) or ("undecided", reason).
 
@@ -2139,6 +2399,13 @@ def _loop_word(net: _Net, Vc: np.ndarray, S: Sequence[int], T: Sequence[int], li
     robot_at = {p: r for r, p in enumerate(pos)}
     target = tuple(slot[T[robot_at[c]]] for c in C)
 
+    def orbit_message(j: int) -> str:
+        r = R[robot_at[C[j]]]
+        return f"robot {r + 1} can never reach its goal: no loop of robots moves it there"
+
+    parity_message = ("the permutation has the wrong parity: every loop of the robots is an even "
+                      "permutation on some class of robots where an odd one is required")
+
     def word(plan) -> tuple[str, list[int]]:
         node = None
         for e in plan:
@@ -2158,20 +2425,28 @@ def _loop_word(net: _Net, Vc: np.ndarray, S: Sequence[int], T: Sequence[int], li
         plan = _construct(k, more, target, _orbit_labels(k, (e.perm for e in more)))
         if isinstance(plan, list):
             return word(plan)
+        if comb(len(Vc), m) * (k + net.N) <= exact_cells:
+            kind, val = _exact_decision(net, Vc, C, target, more)
+            if kind == "orbit":
+                return "no", orbit_message(val)
+            if kind == "parity":
+                return "no", parity_message
+            label, extra = val
+            plan = _construct(k, more + extra, target, label)
+            if isinstance(plan, list):
+                return word(plan)
+            return "undecided", (f"the group of loops has an orbit without 3-cycles found "
+                                 f"({k} robots, {comb(len(Vc), m)} sets of free vertices)")
         return "undecided", (f"the loops near essential vertices and short cycles do not realise "
                              f"the permutation, and the {comb(len(Vc), m)} sets of free vertices are "
                              f"more than {limit} to compute all loops")
-    group = _goal_loop_group(net, Vc, C, limit, chain=False)
-    pool = [_Elt(p, ("L", w), len(w)) for p, w in group.pool]
+    pool = _ExactLoops(net, Vc, C).elements()
     label = _orbit_labels(k, (e.perm for e in pool))
     plan = _construct(k, local + pool, target, label)
     if plan == "orbit":
-        j = next(j for j, x in enumerate(target) if label[j] != label[x])
-        r = R[robot_at[C[j]]]
-        return "no", f"robot {r + 1} can never reach its goal: no loop of robots moves it there"
+        return "no", orbit_message(next(j for j, x in enumerate(target) if label[j] != label[x]))
     if plan == "parity":
-        return "no", ("the permutation has the wrong parity: every loop of the robots is an even "
-                      "permutation on some class of robots where an odd one is required")
+        return "no", parity_message
     if isinstance(plan, list):
         return word(plan)
     # an orbit without a base of 3-cycles: decide by Schreier-Sims

@@ -851,3 +851,63 @@ def test_random_walk_goals_are_always_planned(seed, family, m):
     S = rng.sample(G.vertices, k)
     T = random_walk_goal(G, S, 2000, rng)
     check_ordered(G, plan_exact(G, S, T), S, T)
+
+
+def test_exact_loop_arrays_agree_with_the_tuple_pool():
+    """:class:`_ExactLoops` (arrays) gives the same generators, orbits and
+    sign vectors as :func:`_goal_loop_group`, and its words realise them."""
+    from braidlang import planning as P
+    for G, m in [(grid(4, 5), 2), (random_tree(25, seed=3), 2), (theta(3, 5), 1), (caterpillar(8), 3),
+                 (petersen(), 2)]:
+        net = P._net(G)
+        N = G.num_vertices
+        C = sorted(random.Random(2).sample(range(N), N - m))
+        k = len(C)
+        pool = P._goal_loop_group(net, np.arange(N), C, 10 ** 6, chain=False).pool
+        ex = P._ExactLoops(net, np.arange(N), C)
+        elements = ex.elements()
+        assert sorted(p for p, _ in pool) == sorted(e.perm for e in elements)
+        lab = ex.orbit_labels()
+        assert len(set(zip(lab.tolist(), P._orbit_labels(k, [p for p, _ in pool]).tolist()))) == \
+            len(set(lab.tolist()))
+        slot = {c: j for j, c in enumerate(C)}
+        for e in elements[::max(1, len(elements) // 15)]:
+            end = P._run_ordered(net, C, P._expand(e.node))
+            assert tuple(slot[p] for p in end) == e.perm
+        roots = sorted(set(lab.tolist()))
+        lab0 = np.array([roots.index(x) for x in lab.tolist()])
+        bit = {o: o for o in range(len(roots))}
+        for _, B in ex.batches(40):
+            sv = ex.sign_vectors(lab0, B)
+            for row, bits in zip(B.tolist(), sv):
+                # odd on orbit o iff an odd number of its cycles there have even length
+                assert sum(1 << o for o in range(len(roots)) if bits[o]) == P._sign_vector(row, lab0, bit)
+
+
+def test_beyond_the_configuration_limit():
+    """Over ``group_limit`` sets of free vertices: local loops, cycle
+    rotations and the array generators still decide; with nothing exact
+    allowed the answer is an honest "undecided", never a wrong one."""
+    from braidlang import planning as P
+    G = caterpillar(20)
+    S = [v for v in G.vertices if v not in ("s1", "l1")]
+    T = list(S)
+    i, j = T.index("l19"), T.index("s0")
+    T[i], T[j] = T[j], T[i]
+    with pytest.raises(PlanningError, match="can never reach its goal"):
+        P.plan_ordered_motion(G, S, T, exhaustive_limit=0, search_limit=0, group_limit=10)
+    net = P._net(G)
+    Si, Ti = [G.index(v) for v in S], [G.index(v) for v in T]
+    kind, why = P._loop_word(net, np.arange(G.num_vertices), Si, Ti, 10, exact_cells=0)
+    assert kind == "undecided" and "more than 10" in why
+    # feasible goals are planned without the exact generators
+    rng = random.Random(4)
+    for G, m in [(grid(6, 7), 2), (theta(4, 9), 2), (generalized_petersen(20, 3), 2)]:
+        k = G.num_vertices - m
+        S = rng.sample(G.vertices, k)
+        T = random_walk_goal(G, S, 3000, rng)
+        net = P._net(G)
+        Si, Ti = [G.index(v) for v in S], [G.index(v) for v in T]
+        kind, w = P._loop_word(net, np.arange(G.num_vertices), Si, Ti, 10, exact_cells=0)
+        assert kind == "word"
+        check_ordered(G, Motion(G, S, w, ordered=True), S, T)
