@@ -4,7 +4,8 @@
     python bench/engine.py fs         # the cases timed for the Farley-Sabalka tool
     python bench/engine.py families   # stars, trees, cycles, thetas, wheels, K4, K5, K33, K6, Petersen, grids
     python bench/engine.py big        # B_2 of graphs with ~300 edges
-    python bench/engine.py incremental
+    python bench/engine.py incremental      # one more edge, reusing the memo (the three README cases)
+    python bench/engine.py incremental-big  # and K6, grids 4x5 / 5x6, wheel8, a 40-edge random graph
     python bench/engine.py pure       # P_n(G) by the ordered engine next to the reference
 
 Columns: time of braid_group (motions included), generators/relators as the
@@ -107,19 +108,60 @@ def big() -> None:
         row(name, G, 2, do_verify=False, reference=False)
 
 
-def incremental() -> None:
-    print("== incremental: one more edge, reusing the memo, against from scratch")
-    for name, G, n, extra in [("grid6x8", grid(6, 8), 2, ("1,1", "6,8")),
-                              ("K5 sub3", complete_graph(5).subdivide(3), 3, ("1", "e0.1")),
-                              ("wheel6 sub2", wheel(6).subdivide(2), 4, ("h", "e0.1"))]:
-        engine.clear_cache()
-        braid_group(G, n, discrete=True)
-        G2 = G.add_edge(*extra)
-        _, tinc = clock(braid_group, G2, n, discrete=True)
-        engine.clear_cache()
-        _, tnew = clock(braid_group, G2, n, discrete=True)
-        print(f"{name:<16} n={n} +edge {extra}: incremental {tinc:.3f}s, from scratch {tnew:.3f}s "
-              f"({tnew / tinc:.1f}x)", flush=True)
+INCREMENTAL = [  # (name, graph, robots, the new edge)
+    ("grid6x8", lambda: grid(6, 8), 2, ("1,1", "6,8")),
+    ("K5 sub3", lambda: complete_graph(5).subdivide(3), 3, ("1", "e0.1")),
+    ("wheel6 sub2", lambda: wheel(6).subdivide(2), 4, ("h", "e0.1")),
+]
+INCREMENTAL_BIG = [
+    ("K6 sub3", lambda: complete_graph(6).subdivide(3), 3, ("1", "e0.1")),
+    ("grid4x5", lambda: grid(4, 5), 3, ("1,1", "4,5")),
+    ("grid5x6", lambda: grid(5, 6), 3, ("1,1", "5,6")),
+    ("wheel8 sub2", lambda: wheel(8).subdivide(2), 4, ("h", "e0.1")),
+    ("random 25/40", lambda: random_multigraph(25, 40, seed=3, loops=False, multiple=False), 3, None),
+    ("random 25/40", lambda: random_multigraph(25, 40, seed=3, loops=False, multiple=False), 4, None),
+]
+
+
+def incremental(big: bool = False, reps: int = 3) -> None:
+    """braid_group(G.add_edge(...)) right after braid_group(G) (the engine of G
+    is extended and its memo reused) against braid_group of the same graph
+    after clear_cache(); CPU time, the best of ``reps`` runs of each.  "engine"
+    is the part spent in the engine (the rest: motions of the generators and
+    the Presentation, in groups.py / motion.py / presentation.py)."""
+    from braidlang import groups
+    print("== incremental: one more edge, reusing the memo, against from scratch (best of "
+          f"{reps}, CPU time)")
+    spent = {}
+    top = groups._top
+
+    def timed_top(*a, **k):
+        r, spent["engine"] = clock(top, *a, **k)
+        return r
+
+    groups._top = timed_top
+    try:
+        for name, make, n, extra in INCREMENTAL + (INCREMENTAL_BIG if big else []):
+            G = make()
+            if extra is None:  # the first and the last vertex
+                extra = (G.vertices[0], G.vertices[-1])
+            G2 = G.add_edge(*extra)
+            tinc = teng = tnew = float("inf")
+            for _ in range(reps):
+                engine.clear_cache()
+                braid_group(G, n, discrete=True)
+                B1, t = clock(braid_group, G2, n, discrete=True)
+                if t < tinc:
+                    tinc, teng = t, spent["engine"]
+                engine.clear_cache()
+                B2, t = clock(braid_group, G2, n, discrete=True)
+                tnew = min(tnew, t)
+            print(f"{name:<14} n={n} |E|={G2.num_edges:<3d} +edge {extra}: incremental {tinc:.4f}s "
+                  f"(engine {teng:.4f}s), from scratch {tnew:.4f}s ({tnew / tinc:.1f}x); "
+                  f"{B1.num_generators}/{B1.num_relators} vs {B2.num_generators}/{B2.num_relators}",
+                  flush=True)
+    finally:
+        groups._top = top
 
 
 def pure() -> None:
@@ -153,4 +195,5 @@ def pure() -> None:
 if __name__ == "__main__":
     what = sys.argv[1:] or ["fs", "big", "incremental", "families", "pure"]
     for w in what:
-        {"fs": fs, "families": families, "big": big, "incremental": incremental, "pure": pure}[w]()
+        {"fs": fs, "families": families, "big": big, "incremental": incremental, "pure": pure,
+         "incremental-big": lambda: incremental(big=True)}[w]()

@@ -613,8 +613,13 @@ class SplitSub(Sub):
                 others = [w for w in X.base if w not in s.vset]
                 extra = (f"; the other robots wait at {', '.join(names[w] for w in others)}"
                          if others and k > s.k else "")
+                if not X.T and not extra:  # the root space: generators pass unchanged
+                    self.gens.extend(s.gens)
+                    self.descs.extend(s.descs)
+                    self.gstruct.extend([(X, s, j) for j in range(len(s.gens))])
+                    continue
                 for j, (gw, gd) in enumerate(zip(s.gens, s.descs)):
-                    self.gens.append(reduce_word(X.T + gw + Tinv) if X.T else gw)
+                    self.gens.append(join(X.T, gw, Tinv) if X.T else gw)
                     self.descs.append(gd if "wait at" in gd else gd + extra)
                     self.gstruct.append((X, s, j))
         for b, Y in enumerate(ys):
@@ -648,7 +653,7 @@ class SplitSub(Sub):
         for X in self.vs:
             for fi, s in enumerate(X.factors):
                 off = X.goff + X.foff[fi]
-                rels.extend(shift_word(r, off) for r in s.rels)
+                rels.extend(s.rels if not off else (shift_word(r, off) for r in s.rels))
             for i in range(len(X.factors)):
                 for j in range(i + 1, len(X.factors)):
                     oi, oj = X.goff + X.foff[i], X.goff + X.foff[j]
