@@ -198,10 +198,11 @@ def passings(motion: Motion, robots: set[int]) -> Counter:
     path of unordered side-pairs (a robot coming back to v along another edge
     than it left by first changes side); it is reduced (a step and its
     reversal cancel, so a conjugating path and its inverse add nothing, even
-    when the loop between them exchanges the two robots), and a passing left
-    in it is a robot arriving at v along one edge and, as the pair's next
-    move, leaving along another, while the other robot is away from v on the
-    side of a third edge (so v has degree >= 3).
+    when the loop between them exchanges the two robots).  A passing left in
+    it is a robot going through v from one side to another while the other
+    robot is on a third side (so v has degree >= 3); v is counted only if such
+    a passing also happened literally: one robot arrived along an edge and
+    left along another while the other was away on a third side.
 
     >>> from braidlang.families import star
     >>> T = star(3)                      # edges 0: 1-v, 1: v-2, 2: v-3
@@ -250,27 +251,33 @@ def passings(motion: Motion, robots: set[int]) -> Counter:
                 if y == r or (y in mine and y < r):
                     continue
                 state = {r: side0[r], y: side0[y]}
-                path = [(tuple(sorted(state.values())), 0)]  # reduced, with the time of each state
-                t = 0
+                path = [tuple(sorted(state.values()))]  # reduced
+                direct = False  # whether a passing happened as one arrival and departure
+                came = None  # the edge the robot now at v arrived by
 
                 def go(z: int, side: int) -> None:
-                    nonlocal t
-                    t += 1
                     state[z] = side
                     s = tuple(sorted(state.values()))
-                    if len(path) >= 2 and path[-2][0] == s:
+                    if len(path) >= 2 and path[-2] == s:
                         path.pop()
                     else:
-                        path.append((s, t))
+                        path.append(s)
 
                 for i in heapq.merge(mine[r], mine.get(y, ())):
                     z, e, arriving = seq[i]
-                    if arriving and state[z] != e:
-                        go(z, e)  # it went round off v to the side it now arrives from
+                    if arriving:
+                        if state[z] != e:
+                            go(z, e)  # it went round off v to the side it now arrives by
+                        came = e
+                    else:
+                        o = state[y if z == r else r]
+                        direct = direct or (came not in (None, e) and o not in (came, e, AT))
+                        came = None
                     go(z, AT if arriving else e)
-                for (before, _), (mid, t1), (after, t2) in zip(path, path[1:], path[2:]):
-                    # only a direct pass: the arrival at v and the very next move of the pair
-                    if AT in mid and t2 == t1 + 1:
+                if not direct:
+                    continue
+                for before, mid, after in zip(path, path[1:], path[2:]):
+                    if AT in mid:
                         stay = mid[1] if mid[0] == AT else mid[0]
                         a, b = _other(before, stay), _other(after, stay)
                         if a is not None and b is not None and a != b and stay not in (a, b):
