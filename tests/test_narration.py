@@ -10,7 +10,7 @@ from hypothesis import HealthCheck, given, settings, strategies as st
 from sympy.combinatorics.free_groups import free_group
 
 from braidlang.families import (complete_bipartite_graph, complete_graph, cycle, grid,
-                                random_multigraph, star, theta, wheel)
+                                random_multigraph, random_tree, star, theta, wheel)
 from braidlang.graph import Graph
 from braidlang.homotopy import is_null_homotopic
 from braidlang.motion import Motion
@@ -538,6 +538,20 @@ def test_summarised_sentences_stay_short_and_true(m):
     short = narrate(m)
     assert len(short) <= LIMIT
     check(m, short.removesuffix("; and more"))
+
+
+@settings(max_examples=80, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.integers(5, 12), st.integers(0, 10 ** 6), st.integers(2, 5), st.integers(0, 60),
+       st.integers(0, 10 ** 6))
+def test_exchanges_on_trees_name_their_junction(k, seed, n, steps, seed2):
+    # on a tree robots can only exchange by passing at a vertex of degree >= 3
+    G = random_tree(k, seed)
+    start = list(G.vertices[:min(n, k)])
+    w = Motion.random_walk(G, start, steps, seed=seed2)
+    m = w * plan_motion(G, w.end, w.start)
+    N = analyse(m)
+    assert all(N.passing) and all(a is None for a in N.around)
+    check_complete(m, narrate(m, limit=10 ** 6))
 
 
 # ----------------------------------------------------------- generators
