@@ -2339,9 +2339,12 @@ def _exact_decision(net: _Net, Vc: np.ndarray, C: Sequence[int], target: tuple,
         parent[find(j)] = find(int(comp[j]))
     chosen: list[int] = []
     basis: dict[int, int] = {}  # leading bit -> vector
+    rank = int((np.bincount(lab) >= 2).sum())  # the most the parities can span
     for a, B in ex.batches():
-        # joins of the orbits so far
         cj = np.array([find(j) for j in range(k)])
+        if len(basis) == rank and len(set(cj.tolist())) == len(roots):
+            break  # the orbits are joined and the parities spanned: nothing more to learn
+        # joins of the orbits so far
         joins = np.flatnonzero((cj[B] != cj[None, :]).any(axis=1))
         for i in joins.tolist():
             row = B[i]
@@ -2353,6 +2356,8 @@ def _exact_decision(net: _Net, Vc: np.ndarray, C: Sequence[int], target: tuple,
                     new = True
             if new:
                 chosen.append(a + i)
+        if len(basis) == rank:
+            continue
         sv = ex.sign_vectors(lab, B)
         rows, first = np.unique(sv, axis=0, return_index=True)
         for row, i in zip(rows, first.tolist()):
@@ -2379,16 +2384,38 @@ def _loop_word(net: _Net, Vc: np.ndarray, S: Sequence[int], T: Sequence[int], li
     """The ordered motion from S to T by the group of loops at the goal set:
     ("word", letters), ("no", reason) or ("undecided", reason).
 
-    After an unordered motion W0 to the set T the robots stand permuted; the
-    permutation must be a loop at T.  Local loops (:func:`_local_loops`) are
-    tried first: if their orbits, parities and 3-cycles realise it, done.
-    Otherwise, if there are at most ``limit`` sets of free vertices, the
-    generators of all loops (:func:`_goal_loop_group`, ``chain=False``) give
-    the exact orbits and parity span (a robot outside its orbit or a sign
-    vector outside the span: no motion) and more elements for the
-    construction.  Only if some orbit has no base of 3-cycles (exceptional
-    groups such as Wilson's theta_0, PGL(2, 5) on 6 robots) Schreier-Sims
-    decides, with Minkwitz words, for at most ``group_robots`` robots."""
+    After an unordered motion W0 to the set T the robots stand permuted; an
+    ordered motion exists iff that permutation is a loop at T (the
+    definition, on every connected graph).  In order:
+
+    1. Local loops (:func:`_local_loops`): if the permutation preserves their
+       orbits, its parities lie in their span and every orbit it moves has a
+       base of 3-cycles, :func:`_construct` builds it.  Any word returned is
+       a product of loops whose permutations are tracked exactly, so a
+       "word" answer is always right.
+    2. At most ``limit`` sets of free vertices: all the generators
+       (:class:`_ExactLoops`, Schreier generators of a BFS tree of the
+       configuration graph) give the exact orbits and GF(2) parity span;
+       "no" answers come only from here or step 3 and name the obstruction.
+       The construction is retried with them.  If an orbit still has no
+       base of 3-cycles, Schreier-Sims with Minkwitz words decides (at most
+       ``group_robots`` robots): the case of groups that contain no 3-cycle
+       at all (a group containing one and acting primitively contains
+       Alt(orbit), Jordan), on 2-connected graphs only Wilson's theta_0 with
+       one free vertex (PGL(2, 5) on 6 robots).
+    3. More than ``limit`` sets: local loops, rotations of cycles and the
+       loops closing in a ball of ``limit`` configurations; if they fail and
+       C(N, free) * (robots + N) <= ``exact_cells``, the generators in
+       arrays decide as in 2.
+
+    "undecided" remains only (a) when C(N, free) * (robots + N) exceeds
+    ``exact_cells`` (e.g. 10^3 vertices with 3 free) and the loops of step 3
+    do not realise the permutation (by Kornhauser-Miller-Spirakis they do
+    always exist on a 2-connected graph that is not a cycle with 2 or more
+    free vertices, but we have no proof that our local loops generate them;
+    trees and long bridges are where they may not), or (b) when an orbit of
+    more than ``group_robots`` robots has no 3-cycle found although the
+    group has one (not seen on the bench and test corpus)."""
     R = list(range(len(S))) if R is None else R
     C = sorted(T)
     k = len(C)
