@@ -13,13 +13,15 @@ every robot through the steps and reports
   through), otherwise they rotate around a cycle of the graph;
 * each robot that comes back to its start along a closed walk that is not
   null-homotopic in the graph ("runs once around the cycle a - x - y - a");
-* robots that move and come back the same way ("step aside and return") and
-  robots that never move ("the others stay at ...").
+* robots that move and come back along a null-homotopic walk ("step aside and
+  return") and robots that never move ("the others stay at ...").
 
 Homotopy of a robot's own path is free reduction of its edge word (the
 fundamental groupoid of a graph is free on its edges), so every such claim is
 decided exactly.  :func:`analyse` returns the facts as data; :func:`narrate`
-turns them into at most about 200 characters, summarising when needed.
+turns them into at most ``limit`` (200) characters before the origin,
+summarising when needed (lists become "a, b and 3 more", cycles "a cycle of 9
+edges through u, v", and clauses that still do not fit end in "; and more").
 
 >>> from braidlang.families import star
 >>> from braidlang.motion import Motion
@@ -584,7 +586,8 @@ def narrate_generator(gen, *, edge_base: int = 0, limit: int = LIMIT) -> str:
     return narrate(gen.motion, provenance(gen.description) or None, edge_base=edge_base, limit=limit)
 
 
-_WAIT = re.compile(r"(;\s*|,?\s+while\s+)(the other robots|the others|robots)\b[^;()]*?\bwait\b( at [^;()]*)?")
+_WAIT = re.compile(r"(;\s*|,?\s+while\s+)(the other robots|the others|robots)\b"
+                   r"[^;()]*?\bwait\b( at [^;()]*)?")
 
 
 def provenance(description: str) -> str:

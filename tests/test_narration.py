@@ -197,8 +197,8 @@ def check(m: Motion, text: str, base: int = 0) -> dict:
         x = re.fullmatch(rf"the robots at (?P<a>{NAME}) and (?P<b>{NAME}) exchange places(?P<rest>.*)", c) \
             or re.fullmatch(rf"the robots at (?P<list>.+?) move cyclically (?P<arrows>{NAME}(?: -> {NAME})+)"
                             r"(?P<rest>.*)", c) \
-            or re.fullmatch(rf"(?P<count>\d+) robots move cyclically (?P<arrows>{NAME} -> {NAME}) -> \.\.\. -> "
-                            rf"{NAME}(?P<rest>.*)", c)
+            or re.fullmatch(rf"(?P<count>\d+) robots move cyclically (?P<arrows>{NAME} -> {NAME})"
+                            rf" -> \.\.\. -> {NAME}(?P<rest>.*)", c)
         if x:
             d = x.groupdict()
             if d.get("count"):
@@ -260,7 +260,8 @@ def check(m: Motion, text: str, base: int = 0) -> dict:
                 claimed["wind"].add(r)
             continue
         x = re.fullmatch(rf"(?:{WHO} steps aside and returns|{GROUP} step aside and return|"
-                         r"(?P<count>\d+) robots step aside and return)(?:, passing each other at (?P<p>.+))?", c)
+                         r"(?P<count>\d+) robots step aside and return)"
+                         r"(?:, passing each other at (?P<p>.+))?", c)
         if x:
             if x["count"]:
                 assert int(x["count"]) == len(aside_all)
@@ -273,8 +274,9 @@ def check(m: Motion, text: str, base: int = 0) -> dict:
                     assert passing_happened(m, aside_all, v)
             claimed["aside"] |= set(rs)
             continue
-        x = re.fullmatch(r"(?:the other robot stays at|the others stay at|robots? [\d, and]+(?: and \d+ more)? "
-                         r"stays? at|no robot moves: the robots? stays? at) (?P<list>.+)", c)
+        x = re.fullmatch(r"(?:the other robot stays at|the others stay at|"
+                         r"robots? [\d, and]+(?: and \d+ more)? stays? at|"
+                         r"no robot moves: the robots? stays? at) (?P<list>.+)", c)
         if x:
             for r in robots_of(x["list"]):
                 assert not steps[r], f"the robot at {start[r]} moves"
@@ -338,7 +340,8 @@ def test_swap_at_the_centre_of_a_star_two_robots():
     check_complete(m, text)
     assert narrate(m * m) == "the robots at 1 and 2 step aside and return, passing each other at v; " \
                              "yet the loop is not null-homotopic"
-    assert narrate(m * m.inverse()) == "the robots at 1 and 2 step aside and return; the loop is null-homotopic"
+    assert narrate(m * m.inverse()) == \
+        "the robots at 1 and 2 step aside and return; the loop is null-homotopic"
 
 
 def test_swap_at_the_centre_of_a_star_three_robots():
