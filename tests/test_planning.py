@@ -911,3 +911,30 @@ def test_beyond_the_configuration_limit():
         kind, w = P._loop_word(net, np.arange(G.num_vertices), Si, Ti, 10, exact_cells=0)
         assert kind == "word"
         check_ordered(G, Motion(G, S, w, ordered=True), S, T)
+
+
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.integers(0, 10 ** 6), st.sampled_from(["tree", "sparse", "dense"]), st.integers(1, 3))
+def test_constructive_decision_agrees_with_schreier_sims(seed, kind, m):
+    """Hypothesis: on random connected graphs of 8-14 vertices with 1-3
+    free vertices the constructive decision (orbits, parities, 3-cycles; no
+    Schreier-Sims fallback: group_robots=0) answers exactly as Schreier-Sims
+    membership in the group of loops, and its words are valid motions."""
+    from braidlang import planning as P
+    rng = random.Random(seed)
+    nv = rng.randint(8, 14)
+    if kind == "tree":
+        G = random_tree(nv - 1, seed=seed)
+    else:
+        es = [(str(rng.randrange(i)), str(i)) for i in range(1, nv)]
+        es += [tuple(map(str, rng.sample(range(nv), 2))) for _ in range(nv // 4 if kind == "sparse" else nv)]
+        G = Graph.from_edges([str(i) for i in range(nv)], es)
+    N = G.num_vertices
+    S, T = rng.sample(range(N), N - m), rng.sample(range(N), N - m)
+    net = P._net(G)
+    exact = P._group_word(net, np.arange(N), S, T, 10 ** 6)
+    kind_, val = P._loop_word(net, np.arange(N), S, T, 10 ** 6, group_robots=0)
+    assert kind_ in ("word", "no")
+    assert (kind_ == "word") == (exact is not None)
+    if kind_ == "word":
+        assert tuple(Motion(G, S, val, ordered=True, check=True).end_idx) == tuple(T)
