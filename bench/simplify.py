@@ -78,13 +78,21 @@ def row(name: str, G, n: int, *, do_verify: bool = True, with_gap: bool = False)
         rep, tv = clock(verify, B)
         assert rep.ok, str(rep)
         line += f" verify {tv:6.2f}s"
+        fs_tool = FS_TOOL.get((name, n))
+        if fs_tool is not None:
+            total = t + ts + tv
+            line += f"; all three {total:.2f}s, FS tool {fs_tool}s: {fs_tool / total:.1f}x"
     print(line, flush=True)
     if with_gap:
         print(f"{'':14}     {gap_simplify(B)}", flush=True)
 
 
-FS = [("K5", complete_graph(5), 4), ("K5", complete_graph(5), 5), ("K6", complete_graph(6), 3),
+FS = [("K5", complete_graph(5), 4), ("K5", complete_graph(5), 5), ("K4", complete_graph(4), 6),
+      ("K4", complete_graph(4), 7), ("K6", complete_graph(6), 3),
       ("K33", complete_bipartite_graph(3, 3), 5), ("theta3", theta(3), 10)]
+# seconds of the Farley-Sabalka tool on the same cases (bench/README.md)
+FS_TOOL = {("K5", 4): 5.2, ("K5", 5): 101.0, ("K4", 6): 6.1, ("K4", 7): 36.0, ("K6", 3): 4.3,
+           ("K33", 5): 15.9, ("theta3", 10): 10.1}
 BIG = [("grid10x16", grid(10, 16)),
        ("random100x300", random_multigraph(100, 300, seed=1, loops=False, multiple=False))]
 
