@@ -50,6 +50,7 @@ from __future__ import annotations
 
 import sys
 from bisect import bisect_left, insort
+from operator import neg
 from collections import deque
 from typing import Iterable, Sequence
 
@@ -91,12 +92,21 @@ def join(*words: Sequence[int]) -> Word:
 
 
 def inverse_word(w: Sequence[int]) -> Word:
-    return tuple(-x for x in reversed(w))
+    """The inverse word.
+
+    >>> inverse_word((1, -2, 3))
+    (-3, 2, -1)
+    """
+    return tuple(map(neg, reversed(w))) if w else ()
 
 
 def shift_word(w: Sequence[int], off: int) -> Word:
-    """Renumber generator i as i + off."""
-    if not off:
+    """Renumber generator i as i + off.
+
+    >>> shift_word((1, -2), 3)
+    (4, -5)
+    """
+    if not off or not w:
         return tuple(w)
     return tuple(x + off if x > 0 else x - off for x in w)
 
@@ -822,25 +832,29 @@ class SplitSub(Sub):
     def _walk_space_path(self, Y: "_Space", c: Config, co: dict, start: Config) -> Word:
         """The walk here, from ``start``, of the tree path of the product space Y
         to c (factor by factor, see :meth:`_walk_path`)."""
+        if len(Y.factors) == 1:  # all robots in one component: no projection
+            return self._walk_path(Y.factors[0], c, start)[0]
         parts = []
         cur = start
         for s, ci in zip(Y.factors, Y.fcomp):
             w, cur = self._walk_path(s, tuple(y for y in c if co[y] == ci), cur)
             parts.append(w)
-        return parts[0] if len(parts) == 1 else join(*parts)
+        return join(*parts)
 
     def _walk_path(self, s, xs: Config, start: Config) -> tuple[Word, Config]:
         """The walk here, from ``start`` (s's base plus robots waiting
         elsewhere), of s's tree path ``P_s(xs) = X.T P_X(xs)``: its conjugator
         part is walked by :meth:`_walk_T`, memoized per start, so the crossings
         at the configurations of one vertex space share it."""
-        R = s.raw if isinstance(s, Simplified) else s
-        if isinstance(R, SplitSub) and R.root is not None:
+        R = s.raw if type(s) is Simplified else s
+        if type(R) is not SplitSub:
+            return ((), start) if type(R) is PointSub else self.walk(start, R.path(xs))
+        if R.root is not None:
             d = max(map(R.vdepth.__getitem__, xs)) if xs else -1
             if d != R.depth:
                 R = R.chain[d] if d >= 0 else R.bottom
-        if not isinstance(R, SplitSub):
-            return self.walk(start, R.path(xs))
+                if type(R) is not SplitSub:
+                    return ((), start) if type(R) is PointSub else self.walk(start, R.path(xs))
         key = (id(R), xs, start)
         got = self.gmemo.get(key)
         if got is not None:
