@@ -33,6 +33,7 @@ from .engine import Engine, Product, SplitSub, engine_for
 from .graph import Graph
 from .homotopy import Pile
 from .motion import Motion, normalize_config
+from .narration import NarratedGenerator
 from .presentation import Generator, Presentation
 from .progress import progress
 from .subdivision_map import extended_subdivision, reduction
@@ -84,11 +85,19 @@ def braid_group(graph: Graph, n: int, discrete: bool = False, method: str = "kur
         raise BraidGroupError(f"the base configuration has {len(ubase)} robots, not {n}")
     smap = reduction(H, n, order) if reduce_subdivision else None
     if smap is None:
-        return _engine_presentation(H, n, order, ubase, simplify_factors, notes)
+        return _narrated(_engine_presentation(H, n, order, ubase, simplify_factors, notes))
     K = smap.small
     kbase = smap.psi_config(ubase) if ubase is not None else None
     P = _engine_presentation(K, n, _order_on(K, order), kbase, simplify_factors, notes)
-    return smap.carry(P, base=ubase)
+    return _narrated(smap.carry(P, base=ubase))
+
+
+def _narrated(P: Presentation) -> Presentation:
+    """Each generator's description becomes what its loop does, in words
+    (:mod:`braidlang.narration`), with the engine's reason in brackets;
+    narrated lazily, when first read."""
+    P._generators = [NarratedGenerator(g.name, g.motion, g.description) for g in P._generators]
+    return P
 
 
 def _order_on(K: Graph, order: Sequence[int] | None) -> list[int] | None:
@@ -185,11 +194,11 @@ def pure_braid_group(graph: Graph, n: int, discrete: bool = False, method: str =
             raise BraidGroupError(f"the base configuration has {len(pos)} robots, not {n}")
     smap = reduction(H, n, order) if reduce_subdivision else None
     if smap is None:
-        return _ordered_presentation(H, n, order, pos, simplify_factors, notes)
+        return _narrated(_ordered_presentation(H, n, order, pos, simplify_factors, notes))
     K = smap.small
     kpos = smap.psi_config(pos, ordered=True) if pos is not None else None
     P = _ordered_presentation(K, n, _order_on(K, order), kpos, simplify_factors, notes)
-    return smap.carry(P, base=pos)
+    return _narrated(smap.carry(P, base=pos))
 
 
 def _ordered_presentation(H: Graph, n: int, order, pos, simplify_factors: bool,

@@ -42,6 +42,7 @@ from typing import Callable, Sequence
 from .graph import Graph
 from .homotopy import Pile
 from .motion import Motion
+from .presentation import Generator
 
 LIMIT = 200  # characters of narration before the origin
 
@@ -579,11 +580,14 @@ def narrate_generator(gen, *, edge_base: int = 0, limit: int = LIMIT) -> str:
     >>> from braidlang.presentation import Generator
     >>> m = Motion(star(3), ["1", "2"], [1, 3, -2, -1, -3, 2])
     >>> narrate_generator(Generator("g1", m, "two robots swap at v using edges 2, 1, 0"))
-    'the robots at 1 and 2 exchange places, passing at v [two robots swap at v using edges 2, 1, 0]'
+    'the robots at 1 and 2 exchange places, passing at v [made as: two robots swap at v using edges 2, 1, 0]'
     """
     if getattr(gen, "motion", None) is None:
         return gen.description
-    return narrate(gen.motion, provenance(gen.description) or None, edge_base=edge_base, limit=limit)
+    # the engine's reason holds where the generator was made, before its
+    # conjugation to the base point: say so, so it is not read as what the loop does
+    made = provenance(gen.description)
+    return narrate(gen.motion, f"made as: {made}" if made else None, edge_base=edge_base, limit=limit)
 
 
 _WAIT = re.compile(r"(;\s*|,?\s+while\s+)(the other robots|the others|robots)\b"
@@ -602,3 +606,32 @@ def provenance(description: str) -> str:
     """
     text = _WAIT.sub(" ", description)
     return re.sub(r"\s+", " ", re.sub(r"\s+([:;,])", r"\1", text)).strip()
+
+
+class NarratedGenerator(Generator):
+    """A :class:`~braidlang.presentation.Generator` whose description is its
+    loop narrated (:func:`narrate_generator`), made when first read: a big
+    presentation pays only for the sentences someone looks at (``simplified()``
+    reads those of the survivors).  Setting ``description`` fixes the text.
+
+    >>> from braidlang.families import star
+    >>> g = NarratedGenerator("g1", Motion(star(3), ["1", "2"], [1, 3, -2, -1, -3, 2]), "swap at v")
+    >>> g.description
+    'the robots at 1 and 2 exchange places, passing at v [made as: swap at v]'
+    """
+
+    def __init__(self, name: str, motion: Motion | None = None, description: str = ""):
+        self.name = name
+        self.motion = motion
+        self.origin = description
+        self._text: str | None = None
+
+    @property  # type: ignore[override]
+    def description(self) -> str:
+        if self._text is None:
+            self._text = narrate_generator(Generator(self.name, self.motion, self.origin))
+        return self._text
+
+    @description.setter
+    def description(self, text: str) -> None:
+        self._text = text

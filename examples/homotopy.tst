@@ -65,8 +65,8 @@ brd> Print("\n3. B_2(G) = ", SimplifiedFpGroup(B), ", base ", BaseConfiguration(
 
 3. B_2(G) = <fp group with 2 generators and 0 relators>, base [ "r1", "r2" ]
 brd> for g in GeneratorsOfGroup(B) do Print("   ", g, ": ", Description(g), "\n"); od;
-   g1: one robot runs around the cycle closed by edge 4 while the others wait at r2
-   g2: one robot runs around the cycle closed by edge 3; the other robots wait at depot
+   g1: the robots at r1 and r2 exchange places, together going once around the cycle r1 - r2 - r3 - r4 - r1 (edges 1, 2, 3, 4) [made as: one robot runs around the cycle closed by edge 4]
+   g2: the robot at r2 runs once around the cycle r2 - r3 - r4 - r1 - r2 (edges 2, 3, 4, 1); the robot at r1 steps aside and returns [made as: one robot runs around the cycle closed by edge 2]
 brd> base := BaseConfiguration(B);
 [ "r1", "r2" ]
 brd> p := PlanMotion(G, base, ["depot", "r2"]);

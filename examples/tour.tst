@@ -31,7 +31,7 @@ Its generator, as a motion of two robots:
 brd> g := GeneratorsOfGroup(B)[1];
 g1
 brd> Print(g, ": ", Description(g), "\n");
-g1: two robots swap at v using edges 3, 2, 1
+g1: the robots at a and v exchange places, passing at v [made as: two robots swap at v using edges 3, 2, 1]
 brd> Print(DescribeMotion(Motion(g)), "\n");
 robot at v moves along edge 3 to c
 robot at a moves along edge 1 to v
@@ -99,10 +99,10 @@ brd> Print(BL, ": ", LatexString(BL), "\n");
 brd> for r in RelatorsOfFpGroup(BL) do Print("  relator ", r, "\n"); od;
   relator g1^-1*g4*g1*g4^-1
 brd> for x in GeneratorsOfGroup(BL) do Print("  ", x, ": ", Description(x), "\n"); od;
-  g1: one robot runs around the cycle closed by edge 6 while the others wait at d
-  g2: one robot runs around the cycle closed by edge 6 while the others wait at b
-  g3: one robot runs around the cycle closed by edge 7 while the others wait at e
-  g4: one robot runs around the cycle closed by edge 7 while the others wait at a
+  g1: the robot at a runs once around the cycle a - c - b - a (edges 6, 2, 1); the robot at b steps aside and returns [made as: one robot runs around the cycle closed by edge 6]
+  g2: the robots at a and b exchange places, together going once around the cycle a - c - b - a (edges 6, 2, 1) [made as: one robot runs around the cycle closed by edge 6]
+  g3: the robots at a and b exchange places, together going once around the cycle d - f - e - d (edges 7, 5, 4) [made as: one robot runs around the cycle closed by edge 7]
+  g4: the robot at b goes to d, runs once around the cycle d - f - e - d (edges 7, 5, 4) and comes back; the other robot stays at a [made as: one robot runs around the cycle closed by edge 7]
 brd> Print("\n5. Planning a motion and checking homotopy.\n");
 
 5. Planning a motion and checking homotopy.
@@ -128,4 +128,4 @@ brd> Print("Verify(B): ", Verify(B).text, "\n");
 Verify(B): verification passed
   [ok  ] generators are loops at the base: all 1 generator motions are valid loops at ['a', 'v']
   [ok  ] relators are null-homotopic: all 0 relators are null-homotopic as motions
-  [ok  ] abelianization is H_1: H_1 = Z from the chain complex (6 configurations, 6 1-cells, 0 squares); the abelianization is Z; the generators' classes generate H_1
+  [ok  ] abelianization is H_1: H_1 = Z from the Morse complex (1 critical configurations, 1 critical 1-cells, 0 critical squares); the abelianization is Z; the generators' classes generate H_1

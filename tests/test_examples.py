@@ -25,7 +25,7 @@ CACHE = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~")
 KEY_LINES = {
     "tour.brd": [
         "B_2(T) = <fp group with 1 generator and 0 relators>, abelian invariants [ 0 ]",
-        "g1: two robots swap at v using edges 3, 2, 1",
+        "g1: the robots at a and v exchange places, passing at v [made as: two robots swap at v using edges 3, 2, 1]",
         "3 robots, exactly on T: <fp group with 0 generators and 0 relators>",
         "predicted rank 4; computed <fp group with 4 generators and 0 relators>",
         "<fp group with 7 generators and 1 relator> with abelian invariants "

@@ -570,7 +570,7 @@ def _check_group(B):
         short = narrate(m)
         assert len(short) <= LIMIT
         check(m, short.removesuffix("; and more"))  # summaries make fewer claims, all true
-        assert narrate_generator(gen) == f"{short} [{provenance(gen.description)}]"
+        assert narrate_generator(gen) == f"{short} [made as: {provenance(gen.description)}]"
 
 
 @pytest.mark.parametrize("name, G", FAMILY)
