@@ -250,8 +250,9 @@ class Motion:
         return out
 
     def steps(self) -> Iterator[tuple[int, int, int, int]]:
-        """``(robot, tail, head, edge)`` per step; ``robot`` is the robot's number
-        (ordered) or its index in the sorted configuration before the step."""
+        """``(robot, tail, head, edge)`` per step; ``robot`` is the robot's
+        number: its index in ``start_idx`` (for unordered motions the robots
+        are numbered by the start configuration and followed through the steps)."""
         ends = self.graph.ends
         pos = list(self.start_idx)
         where = {v: i for i, v in enumerate(pos)}
