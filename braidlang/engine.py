@@ -801,17 +801,17 @@ class SplitSub(Sub):
         """The step word at this level (not memoized yet; no pass-through)."""
         key = (x, L)
         if f != self.e:
-            X = self.vs_of[self._dist(x)]
-            ci = self.comp_of[self.engine.graph.ends[f][0]]
-            for fi, c2 in enumerate(X.fcomp):
-                if c2 == ci:
-                    break
-            else:  # pragma: no cover
-                raise ValueError(f"step along edge {f} with no robot in its component")
-            s = X.factors[fi]
+            # H - e has two components here (with one, every step off e is in
+            # the root space and passed through above): one pass finds the
+            # robots in f's component and the vertex space
             co = self.comp_of
-            xf = tuple(y for y in x if co[y] == ci)
-            w = shift_word(s.step(xf, L), X.goff + X.foff[fi])
+            ci = co[self.engine.graph.ends[f][0]]
+            xf = tuple([y for y in x if co[y] == ci])
+            t = len(xf)
+            X = self.vs_of[(t, len(x) - t) if ci == 0 else (len(x) - t, t)] if self.ncomp == 2 else \
+                self.vs_of[(t,)]
+            fi = 0 if len(X.fcomp) == 1 else ci
+            w = shift_word(X.factors[fi].step(xf, L), X.goff + X.foff[fi])
         elif L > 0:
             w = self._cross(_remove(x, self.u))
         else:
