@@ -1768,8 +1768,18 @@ def _base_by_states(O: set[int], mine, conjugators: Sequence[_Elt], budget: int 
         if key not in best or best[key].length > t.length:
             best[key] = t
             heapq.heappush(heap, (t.length, key))
+    # few conjugators suffice to reach every state (they generate the group),
+    # and each state tries all that move its points: the 300 shortest and, for
+    # every point, the 4 shortest moving it
+    few, per_point = [], dict.fromkeys(O, 0)
+    for cj in sorted(conjugators, key=lambda e: e.length):
+        mv = [x for x in cj.movement() if x in O]
+        if len(few) < 300 or any(per_point[x] < 4 for x in mv):
+            few.append(cj)
+            for x in mv:
+                per_point[x] += 1
     by_point: dict[int, list[_Elt]] = {}
-    for cj in conjugators:
+    for cj in few:
         for x in cj.movement():
             if x in O:
                 by_point.setdefault(x, []).append(cj)
@@ -1895,11 +1905,30 @@ def _construct(k: int, elements: Sequence[_Elt], target: tuple, label: np.ndarra
         orbit = [j for j in range(k) if label[j] == r]
         # the shortest elements moving this orbit (others cannot help here),
         # and for every point of it the few shortest that move it
+        # and, so that they still generate a transitive group on the orbit,
+        # every element that joins two classes of what was chosen
         mine, per_point = [], dict.fromkeys(orbit, 0)
+        cls = {j: j for j in orbit}
+
+        def find(x: int) -> int:
+            while cls[x] != x:
+                cls[x] = cls[cls[x]]
+                x = cls[x]
+            return x
+
+        classes = len(orbit)
         for e, t in zip(by_length, touches):
             if r in t:
                 mv = e.movement()
-                if len(mine) < 1000 or any(per_point.get(j, 8) < 8 for j in mv):
+                joins = False
+                for j, x in mv.items():
+                    if j in cls:
+                        a, b = find(j), find(x)
+                        if a != b:
+                            cls[a] = b
+                            classes -= 1
+                            joins = True
+                if joins or len(mine) < 1000 or any(per_point.get(j, 8) < 8 for j in mv):
                     mine.append(e)
                     for j in mv:
                         if j in per_point:
