@@ -29,11 +29,43 @@ from __future__ import annotations
 import heapq
 from typing import Iterable, Sequence
 
-from .words import Word, cyclic_key, cyclic_reduce
+from .words import Word, cyclic_reduce
 
 
 def _inverse(w: Sequence[int]) -> list[int]:
     return [-x for x in reversed(w)]
+
+
+def _fingerprint(w: Sequence[int]) -> tuple[int, ...]:
+    """Invariant under cyclic permutation and inversion: the sorted generator
+    indices.  Duplicates are found by comparing words with equal fingerprints
+    (:func:`_same_cycle`), which is several times cheaper than a canonical
+    rotation (Booth's algorithm in Python was the largest single cost of
+    simplifying B_4(K_5))."""
+    return tuple(sorted(map(abs, w)))
+
+
+def _same_cycle(a: Sequence[int], b: Sequence[int]) -> bool:
+    """Whether b is a cyclic permutation of a or of a^-1 (same lengths).
+
+    >>> _same_cycle([1, 2, -1, -2], [2, 1, -2, -1]), _same_cycle([1, 2], [1, 1])
+    (True, False)
+    """
+    if len(a) != len(b):
+        return False
+    if max(map(abs, a)) >= _MID:  # beyond the code points: compare rotations as tuples
+        inv = [-x for x in reversed(b)]
+        aa = list(a) * 2
+        n = len(a)
+        return any(aa[i:i + n] == list(b) or aa[i:i + n] == inv for i in range(n))
+    sa = "".join([chr(x + _MID) for x in a]) * 2
+    sb = "".join([chr(x + _MID) for x in b])
+    if sb in sa:
+        return True
+    return "".join([chr(_MID - x) for x in reversed(b)]) in sa
+
+
+_MID = 0x80000  # letters as code points around this (generators up to ~500 000)
 
 
 def _counts(w: Sequence[int]) -> dict[int, int]:
@@ -107,8 +139,8 @@ class _Tietze:
     def __init__(self, n: int, relators: Iterable[Sequence[int]], protected: Iterable[int] = ()):
         self.n = n
         self.rels: dict[int, list[int]] = {}
-        self.key_of: dict[int, tuple[int, ...]] = {}
-        self.by_key: dict[tuple[int, ...], int] = {}
+        self.key_of: dict[int, tuple[int, ...]] = {}  # relator id -> fingerprint
+        self.by_key: dict[tuple[int, ...], list[int]] = {}  # fingerprint -> relator ids
         self.occ: list[dict[int, int]] = [dict() for _ in range(n)]
         self.tot = [0] * n
         self.alive = [True] * n
@@ -140,14 +172,21 @@ class _Tietze:
         w = cyclic_reduce(letters)
         if not w:
             return None
-        key = cyclic_key(w)
-        if key in self.by_key:
-            return None
+        key = _fingerprint(w)
+        same = self.by_key.get(key)
+        if same is not None:
+            rels = self.rels
+            for r in same:
+                if _same_cycle(rels[r], w):
+                    return None
         rid = self.next_id
         self.next_id += 1
         self.rels[rid] = w
         self.key_of[rid] = key
-        self.by_key[key] = rid
+        if same is None:
+            self.by_key[key] = [rid]
+        else:
+            same.append(rid)
         self.total += len(w)
         counts = _counts(w)
         touched = self.touched
@@ -164,7 +203,12 @@ class _Tietze:
 
     def remove(self, rid: int) -> list[int]:
         w = self.rels.pop(rid)
-        del self.by_key[self.key_of.pop(rid)]
+        key = self.key_of.pop(rid)
+        same = self.by_key[key]
+        if len(same) == 1:
+            del self.by_key[key]
+        else:
+            same.remove(rid)
         self.total -= len(w)
         touched = self.touched
         for g, c in _counts(w).items():
