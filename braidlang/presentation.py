@@ -22,7 +22,7 @@ import re
 from dataclasses import dataclass
 from typing import Any, Callable, Iterable, Sequence
 
-from .words import Word, cyclic_key, cyclic_reduce, syllables
+from .words import Word, cyclic_reduce, syllables
 
 FORMAT = "braidlang-presentation/1"
 
@@ -48,8 +48,9 @@ def normalize_relators(relators: Iterable, names: tuple[str, ...] | None = None)
     >>> [r.letters for r in normalize_relators([[1, 2, -1], [2], [-2], [1, -1]])]
     [(2,)]
     """
+    from .tietze import _fingerprint, _same_cycle
     out: list[Word] = []
-    seen: set[tuple[int, ...]] = set()
+    seen: dict[tuple[int, ...], list[tuple[int, ...]]] = {}  # fingerprint -> words kept
     cache = _NORMAL
     if len(cache) > _NORMAL_MAX:
         cache.clear()
@@ -58,18 +59,25 @@ def normalize_relators(relators: Iterable, names: tuple[str, ...] | None = None)
         got = cache.get(letters)
         if got is None:
             w = tuple(cyclic_reduce(letters))
-            got = cache[letters] = (w, cyclic_key(w) if w else ())
+            got = cache[letters] = (w, _fingerprint(w))
         w, key = got
-        if not w or key in seen:
+        if not w:
             continue
-        seen.add(key)
+        same = seen.get(key)
+        if same is None:
+            seen[key] = [w]
+        elif any(_same_cycle(v, w) for v in same):
+            continue
+        else:
+            same.append(w)
         out.append(Word._raw(w, names))
     return out
 
 
-# cyclic reductions and keys of relators seen recently: the presentation of a
-# graph with one more edge repeats most relators of the previous one (the
-# engine's incremental update), and Booth's rotation was a fifth of its time
+# cyclic reductions and fingerprints of relators seen recently: the
+# presentation of a graph with one more edge repeats most relators of the
+# previous one (the engine's incremental update), and their canonical
+# rotations (Booth's algorithm) were a fifth of its time
 _NORMAL: dict[tuple[int, ...], tuple[tuple[int, ...], tuple[int, ...]]] = {}
 _NORMAL_MAX = 400_000
 
