@@ -252,3 +252,36 @@ def test_fibonacci_chains_do_not_blow_up_the_substitution():
     small = simplify(12, [[-i, i + 1, i + 2] for i in range(1, 11)])
     assert small[0] == [] and len(small[1]) == 2
     assert max(len(w) for w in small[2]) in (89, 144)   # Fibonacci numbers: one end in the other
+
+
+_letters = st.lists(st.integers(1, 6).flatmap(lambda g: st.sampled_from([g, -g])), min_size=1, max_size=12)
+
+
+@settings(max_examples=300, deadline=None)
+@given(_letters, _letters, st.integers(0, 11), st.booleans(), st.booleans())
+def test_duplicate_detection_is_rotation_and_inversion(a, b, shift, invert, big):
+    """The fingerprint + string comparison that finds duplicate relators
+    agrees with the definition (b is a rotation of a or of a^-1), also for
+    generator numbers beyond the code points used."""
+    from braidlang.tietze import _MID, _fingerprint, _same_cycle
+    if big:
+        a = [x + _MID if x > 0 else x - _MID for x in a]
+        b = [x + _MID if x > 0 else x - _MID for x in b]
+    n = len(a)
+    rot = a[shift % n:] + a[:shift % n]
+    if invert:
+        rot = [-x for x in reversed(rot)]
+    assert _same_cycle(a, rot) and _fingerprint(a) == _fingerprint(rot)
+    inv = [-x for x in reversed(a)]
+    want = len(a) == len(b) and any(b == c[i:] + c[:i] for c in (a, inv) for i in range(n))
+    assert _same_cycle(a, b) == want
+
+
+def test_duplicates_up_to_rotation_and_inversion_are_dropped_once():
+    # the first three are one relator; the fourth (same letters, another cycle) stays
+    rels, kept, _ = simplify(3, [[1, 2, 3, 1, 2], [2, 3, 1, 2, 1], [-2, -1, -3, -2, -1], [1, 2, 3, 2, 1]],
+                             search=False, protected=[0, 1, 2])
+    assert kept == [0, 1, 2] and len(rels) == 2 and all(len(r) == 5 for r in rels)
+    rels, kept, _ = simplify(2, [[1, 2, 1, 2, 2], [2, 1, 2, 2, 1], [1, 1, 2, 1, 2]], search=False,
+                             protected=[0, 1])
+    assert len(rels) == 2
