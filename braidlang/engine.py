@@ -847,17 +847,18 @@ class SplitSub(Sub):
         part is walked by :meth:`_walk_T`, memoized per start, so the crossings
         at the configurations of one vertex space share it."""
         R = s.raw if type(s) is Simplified else s
-        if type(R) is not SplitSub:
-            return ((), start) if type(R) is PointSub else self.walk(start, R.path(xs))
-        if R.root is not None:
+        if type(R) is SplitSub and R.root is not None:
             d = max(map(R.vdepth.__getitem__, xs)) if xs else -1
             if d != R.depth:
                 R = R.chain[d] if d >= 0 else R.bottom
-                if type(R) is not SplitSub:
-                    return ((), start) if type(R) is PointSub else self.walk(start, R.path(xs))
+        if type(R) is PointSub:
+            return (), start
         key = (id(R), xs, start)
         got = self.gmemo.get(key)
         if got is not None:
+            return got
+        if type(R) is not SplitSub:  # a graph or a segment: its path, walked here
+            got = self.gmemo[key] = self.walk(start, R.path(xs))
             return got
         X = R.vs_of[R._dist(xs)]
         w, cur = self._walk_T(X, start)
