@@ -567,7 +567,8 @@ def _ordered_component(net: _Net, c: int, R: list[int], S: list[int], T: list[in
             return val
         why = val
     if found == "undecided" and search_limit > 20000:
-        found = _ordered_search(net, S, T, search_limit)
+        # each state is a k-tuple: at most ~3 10^7 stored places
+        found = _ordered_search(net, S, T, min(search_limit, max(20000, 3 * 10 ** 7 // k)))
     if found is None:
         raise PlanningError(_crowded_message(G, R, where, Nc, k))
     if found == "undecided":
@@ -1984,20 +1985,38 @@ def _short_cycles(net: _Net, Vc: Sequence[int], max_len: int = 6) -> list[list[i
 
 
 def _gather(net: _Net, C: Sequence[int], Cset: set[int], holes: Sequence[int],
-            D: Sequence[int]) -> list[int] | None:
+            D: Sequence[int], avoid: int | None = None) -> list[int] | None:
     """An unordered motion from C making the vertices D free: the robots on D
-    go to the nearest other free vertices (minimum-cost matching)."""
+    go to the nearest other free vertices (minimum-cost matching), through
+    G - ``avoid`` if given (so that the robot there stays).  None if there is
+    no room."""
     evict = [d for d in D if d in Cset]
     if not evict:
         return []
     Dset = set(D)
-    spare = [h for h in holes if h not in Dset]
+    spare = [h for h in holes if h not in Dset and h != avoid]
     if len(spare) < len(evict):
         return None
-    dist = dijkstra(net.A, directed=True, indices=list(D), unweighted=True, min_only=True)
-    spare.sort(key=lambda h: dist[h])
-    goal = sorted((Cset - set(evict)) | set(spare[:len(evict)]))
-    return _slide_pairs(net, C, _matching(net, C, goal)[0])
+    if avoid is None:
+        dist = dijkstra(net.A, directed=True, indices=list(D), unweighted=True, min_only=True)
+        spare.sort(key=lambda h: dist[h])
+        goal = sorted((Cset - set(evict)) | set(spare[:len(evict)]))
+        return _slide_pairs(net, C, _matching(net, C, goal)[0])
+    alive = np.ones(net.N, dtype=bool)
+    alive[avoid] = False
+    Ar = mask_adjacency(net.A, alive, net.rows)
+    lab = connected_components(Ar, directed=False)[1]
+    chosen: list[int] = []
+    for d in evict:  # the nearest unused free vertex in d's component of G - avoid
+        dist = dijkstra(Ar, directed=True, indices=d, unweighted=True)
+        best = min((h for h in spare if h not in chosen and np.isfinite(dist[h])),
+                   key=lambda h: dist[h], default=None)
+        if best is None:
+            return None
+        chosen.append(best)
+    src = sorted(Cset - {avoid})
+    goal = sorted((Cset - set(evict) - {avoid}) | set(chosen))
+    return _slide_pairs(net, src, _matching(net, src, goal, Ar, lab)[0], Ar)
 
 
 def _region_loops(net: _Net, C: Sequence[int], slot: dict[int, int], Q: list[int],
@@ -2038,8 +2057,30 @@ def _region_loops(net: _Net, C: Sequence[int], slot: dict[int, int], Q: list[int
         where = {p: i for i, p in enumerate(start)}
         return sorted(len(c) for c in _cycles_of([where[p] for p in t]))
 
-    good = [t for t in loops if cycle_type(t) in ([2], [3])][:keep]
-    others = [t for t in loops if cycle_type(t) not in ([2], [3])][:max(1, keep - len(good))]
+    # 3-cycles and transpositions: the first ``keep``, and any that joins two
+    # classes of the robots so far (so that the kept ones connect the region)
+    cls = list(range(len(start)))
+
+    def find(x: int) -> int:
+        while cls[x] != x:
+            cls[x] = cls[cls[x]]
+            x = cls[x]
+        return x
+
+    where = {p: i for i, p in enumerate(start)}
+    good, others = [], []
+    for t in loops:
+        if cycle_type(t) in ([2], [3]):
+            joins = False
+            for i, p in enumerate(t):
+                a, b = find(i), find(where[p])
+                if a != b:
+                    cls[a] = b
+                    joins = True
+            if joins or len(good) < keep:
+                good.append(t)
+        elif len(others) < max(1, keep - len(good)):
+            others.append(t)
     Qinv = [-x for x in reversed(Q)]
     out = []
     for t in good + others:
@@ -2070,7 +2111,7 @@ def _local_loops(net: _Net, Vc: np.ndarray, C: Sequence[int], max_cycle: int = 6
     holes = [int(v) for v in Vc if int(v) not in Cset]
     m = len(holes)
     slot = {c: j for j, c in enumerate(C)}
-    regions: list[tuple[list[int], list[int]]] = []
+    regions: list[tuple] = []  # (region, vertices to free[, vertex to go around])
     for Z in _short_cycles(net, Vc, max_cycle):
         L = len(Z)
         for j in sorted({min(m, max(1, L - 3)), L - 2}):
@@ -2083,23 +2124,25 @@ def _local_loops(net: _Net, Vc: np.ndarray, C: Sequence[int], max_cycle: int = 6
             v = int(v)
             if deg[v] < 3:
                 continue
-            nb = A.indices[A.indptr[v]:A.indptr[v + 1]].tolist()[:4]
-            ball = [v] + nb
-            for w in nb:
+            nb = A.indices[A.indptr[v]:A.indptr[v + 1]].tolist()[:12]
+            ball = [v] + nb[:4]
+            for w in nb[:4]:
                 ball += [x for x in A.indices[A.indptr[w]:A.indptr[w + 1]].tolist() if x not in ball]
             ball = ball[:8]
             # the free vertices come in from each side in turn: different
-            # robots are pushed next to v (what makes the orbits of trees)
-            for w in nb:
+            # robots are pushed next to v (what makes the orbits of trees);
+            # with v itself occupied its robot takes part
+            for i, w in enumerate(nb):
                 regions.append(([v] + nb, [v, w]))
+                regions.append(([v] + nb, [w, nb[i - 1]], v))
             regions.append((ball, [v, nb[0]]))
             if m >= 3:
                 regions.append((ball, [v, nb[0], nb[1]]))
     out: list[_Elt] = []
     seen = set()
     with progress("local loops", total=len(regions)) as bar:
-        for region, D in regions:
-            Q = _gather(net, C, Cset, holes, D)
+        for region, D, *avoid in regions:
+            Q = _gather(net, C, Cset, holes, D, *avoid)
             if Q is not None:
                 for e in _region_loops(net, C, slot, Q, region):
                     if e.perm not in seen and e.movement():
@@ -2138,9 +2181,38 @@ def _rotation_on_cycle(net: _Net, cyc: Sequence[int], occ: set[int]) -> list[int
     return word
 
 
-def _cycle_rotations(net: _Net, Vc: np.ndarray, C: Sequence[int], max_cycles: int = 200) -> list[_Elt]:
-    """Loops at C rotating the robots of a cycle (any length: the shortest
-    cycle through each edge) by one place, one free vertex gathered onto it
+def _fundamental_cycles(net: _Net, Vc: np.ndarray) -> list[list[int]]:
+    """The fundamental cycles of a BFS spanning tree of the component (one per
+    edge off the tree: tree path + edge, short since BFS paths are shortest),
+    vertices in cyclic order."""
+    A = net.A
+    root = int(Vc[0])
+    order, pred = breadth_first_order(A, root, directed=False, return_predecessors=True)
+    depth = np.zeros(net.N, dtype=np.int64)
+    for v in order[1:]:
+        depth[v] = depth[pred[v]] + 1
+    out = []
+    for a in order:
+        a = int(a)
+        for b in A.indices[A.indptr[a]:A.indptr[a + 1]].tolist():
+            if b <= a or pred[a] == b or pred[b] == a:
+                continue
+            x, y, left, right = a, b, [a], [b]
+            while x != y:
+                if depth[x] >= depth[y]:
+                    x = int(pred[x])
+                    left.append(x)
+                else:
+                    y = int(pred[y])
+                    right.append(y)
+            out.append(left + right[-2::-1])
+    out.sort(key=len)
+    return out
+
+
+def _cycle_rotations(net: _Net, Vc: np.ndarray, C: Sequence[int], max_cycles: int = 5000) -> list[_Elt]:
+    """Loops at C rotating the robots of a cycle (the fundamental cycles of a
+    BFS tree, any length) by one place, one free vertex gathered onto it
     first: long cycles of robots, the conjugators that carry 3-cycles along
     long paths (theta graphs) when the configurations are too many to
     enumerate."""
@@ -2148,7 +2220,7 @@ def _cycle_rotations(net: _Net, Vc: np.ndarray, C: Sequence[int], max_cycles: in
     holes = [int(v) for v in Vc if int(v) not in Cset]
     slot = {c: j for j, c in enumerate(C)}
     out = []
-    for cyc in _short_cycles(net, Vc, len(Vc))[:max_cycles]:
+    for cyc in _fundamental_cycles(net, Vc)[:max_cycles]:
         Q = _gather(net, C, Cset, holes, cyc[:1])
         if Q is None:
             continue
