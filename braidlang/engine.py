@@ -40,6 +40,15 @@ paths, explicit).  The paper's propositions are the special cases
 One robot (k = 1) is the graph itself: pi_1 is free on the edges outside a BFS
 spanning tree (computed directly: the recursion would only rebuild that tree).
 
+Walks (the cost of the engine) follow the structure of what they walk: a
+generator ``T g T^-1`` of a factor is walked as W(T) W(g) W(T)^-1 and a tree
+path ``T P_X(x)`` factor by factor, with the conjugators T (shared along the
+spanning tree of the graph of components) memoized per start
+(:meth:`SplitSub._walk_gen`, :meth:`SplitSub._walk_path`).  Only a generating
+set of an edge group enters the relators, so in an engine extended by one edge
+(:meth:`Engine.extend`) the new edge's edge spaces are computed
+generators-only (:meth:`Engine.ysub`).
+
 >>> from braidlang.families import star
 >>> E = Engine(star(3))
 >>> S = E.connected(2)
