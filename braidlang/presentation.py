@@ -54,11 +54,12 @@ def normalize_relators(relators: Iterable, names: tuple[str, ...] | None = None)
     cache = _NORMAL
     if len(cache) > _NORMAL_MAX:
         cache.clear()
+    get = cache.get
     for r in relators:
-        letters = r.letters if isinstance(r, Word) else (r if type(r) is tuple else tuple(int(x) for x in r))
-        got = cache.get(letters)
-        if got is None:
-            w = tuple(cyclic_reduce(letters))
+        letters = r if type(r) is tuple else (r.letters if isinstance(r, Word) else tuple(r))
+        got = get(letters)
+        if got is None:  # the words kept are of Python ints, whatever came in
+            w = tuple(cyclic_reduce([int(x) for x in letters]))
             got = cache[letters] = (w, _fingerprint(w))
         w, key = got
         if not w:
@@ -115,11 +116,12 @@ class Presentation:
         self._names: tuple[str, ...] = tuple(names)
         rels = normalize_relators(relators, self._names)
         n = len(gens)
-        for r in rels:
-            if r.letters and (max(r.letters) > n or -min(r.letters) > n):
-                x = next(x for x in r.letters if abs(x) > n)
-                raise PresentationError(f"relator {list(r.letters)} uses generator {abs(x)} "
-                                        f"but there are only {n} generators")
+        lets = [r.letters for r in rels]  # all nonempty
+        if lets and (max(map(max, lets)) > n or -min(map(min, lets)) > n):
+            bad = next(w for w in lets if max(map(abs, w)) > n)
+            x = next(x for x in bad if abs(x) > n)
+            raise PresentationError(f"relator {list(bad)} uses generator {abs(x)} "
+                                    f"but there are only {n} generators")
         self._relators: list[Word] = rels
         self.graph = graph
         self.robots = int(robots)
