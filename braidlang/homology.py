@@ -32,8 +32,6 @@ import heapq
 from itertools import permutations
 from typing import Iterable, Sequence
 
-from sympy import Matrix, ZZ, factorint
-from sympy.matrices.normalforms import smith_normal_decomp
 
 from .configuration_space import ConfigurationSpace
 from .graph import Graph
@@ -107,6 +105,9 @@ class FirstHomology:
         self._V: list[list[int]] = []
         diag: list[int] = []
         if rest:
+            # sympy only here: importing it costs 0.1-0.2 s, which verify()'s Morse path never needs
+            from sympy import Matrix, ZZ
+            from sympy.matrices.normalforms import smith_normal_decomp
             A = Matrix([[r.get(j, 0) for j in dense_cols] for r in rest])
             D, _, V = smith_normal_decomp(A, domain=ZZ)
             self._V = [[int(V[i, k]) for k in range(V.cols)] for i in range(V.rows)]
@@ -129,6 +130,7 @@ class FirstHomology:
 
     def invariants(self) -> list[int]:
         """GAP's ``AbelianInvariants``: 0 per Z, then prime powers of the torsion, sorted."""
+        from sympy import factorint
         pp = []
         for d in self.torsion:
             pp.extend(p ** k for p, k in factorint(d).items())

@@ -38,7 +38,15 @@ class Pile:
     def __init__(self, graph: Graph):
         self.graph = graph
         self.stacks: list[list[int]] = [[] for _ in graph.edges]
-        self._nbrs: list[tuple[int, ...] | None] = [None] * len(graph.edges)
+        # the neighbour lists are the graph's, shared by all its piles (verify
+        # builds one pile per relator)
+        cache = getattr(graph, "_cache", None)
+        nbrs = cache.get("pile_neighbours") if cache is not None else None
+        if nbrs is None:
+            nbrs = [None] * len(graph.edges)
+            if cache is not None:
+                cache["pile_neighbours"] = nbrs
+        self._nbrs: list[tuple[int, ...] | None] = nbrs
         self.size = 0  # number of letters (not markers) in the pile
 
     def neighbours(self, k: int) -> tuple[int, ...]:

@@ -154,11 +154,9 @@ def verify(presentation, *, max_cells: int | None = MAX_CELLS, method: str = "mo
                 reduced.pop()
                 j += 1
             reduced.extend(w[j:] if j else w)
-        pile = Pile(graph)
-        push = pile.push
-        for y in reduced:
-            push(y)
-        if not pile.is_empty():
+        if not reduced:
+            continue
+        if not Pile(graph).extend(reduced).is_empty():
             bad.append(f"relator {r_i + 1} ({r}) is not null-homotopic")
     report.add("relators are null-homotopic", not bad,
                f"all {P.num_relators} relators are null-homotopic as motions" if not bad
