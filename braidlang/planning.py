@@ -1684,13 +1684,16 @@ def _conjugate(g: _Elt, c: _Elt) -> _Elt:
 
 
 def _base_three_cycles(orbit: Sequence[int], cycles3, conjugators: Sequence[_Elt],
-                       seeds: int = 6):
+                       seeds: int = 6, need: Iterable[int] | None = None):
     """(u, v, g) with g[x] an element realising the 3-cycle (u v x) for every x
     of ``orbit`` other than u, v; or None.  Found by a shortest-word search over
     the third point: conjugating (u v x) by an element c that maps {u, v} to
-    itself gives (u v c(x)) (or its inverse, if c swaps u and v)."""
+    itself gives (u v c(x)) (or its inverse, if c swaps u and v).  With ``need``,
+    only the points of ``need`` (the support of what must be built) must
+    be reached: the (u v x) for them generate the alternating group there."""
     import heapq
     O = set(orbit)
+    need = O if need is None else set(need)
     mine = sorted((t for t in cycles3 if t[0] in O), key=lambda t: t[3].length)
     tried = set()
     for a, b, c, t in mine:
@@ -1739,14 +1742,15 @@ def _base_three_cycles(orbit: Sequence[int], cycles3, conjugators: Sequence[_Elt
                     e = e.inverse()  # c swapped u and v
                 best[y] = e
                 heapq.heappush(heap, (nl, y))
-        if len(done) == len(O) - 2:
+        if need <= done | {u, v}:
             return u, v, best
     if mine:
-        return _base_by_states(O, mine, conjugators)
+        return _base_by_states(O, mine, conjugators, need=need)
     return None
 
 
-def _base_by_states(O: set[int], mine, conjugators: Sequence[_Elt], budget: int = 3 * 10 ** 6):
+def _base_by_states(O: set[int], mine, conjugators: Sequence[_Elt], budget: int = 3 * 10 ** 6,
+                    need: set[int] | None = None):
     """Like :func:`_base_three_cycles` when no conjugators fixing {u, v}
     spread (u v x) over the orbit (every generator a long cycle through u and
     v, as on theta graphs): a shortest-word search over all 3-cycles (states
@@ -1754,6 +1758,7 @@ def _base_by_states(O: set[int], mine, conjugators: Sequence[_Elt], budget: int 
     ``budget`` conjugations are tried."""
     import heapq
     u, v = mine[0][0], mine[0][1]
+    need = (O if need is None else need) - {u, v}
 
     def canon(a: int, b: int, c: int) -> tuple[int, int, int]:
         if a < b and a < c:
@@ -1787,7 +1792,7 @@ def _base_by_states(O: set[int], mine, conjugators: Sequence[_Elt], budget: int 
     g: dict[int, _Elt] = {}
     done = set()
     work = 0
-    while heap and len(g) < len(O) - 2 and work < budget:
+    while heap and not need <= g.keys() and work < budget:
         L, key = heapq.heappop(heap)
         if key in done:
             continue
@@ -1813,7 +1818,7 @@ def _base_by_states(O: set[int], mine, conjugators: Sequence[_Elt], budget: int 
                     continue
                 best[nk] = _conjugate(e, cj)
                 heapq.heappush(heap, (nl, nk))
-    if len(g) == len(O) - 2:
+    if need <= g.keys():
         return u, v, g
     return None
 
@@ -1904,45 +1909,120 @@ def _construct(k: int, elements: Sequence[_Elt], target: tuple, label: np.ndarra
     touches = [{int(label[j]) for j in e.movement()} for e in by_length]
     for r in moved_orbits:
         orbit = [j for j in range(k) if label[j] == r]
-        # the shortest elements moving this orbit (others cannot help here),
-        # and for every point of it the few shortest that move it
-        # and, so that they still generate a transitive group on the orbit,
-        # every element that joins two classes of what was chosen
-        mine, per_point = [], dict.fromkeys(orbit, 0)
-        cls = {j: j for j in orbit}
-
-        def find(x: int) -> int:
-            while cls[x] != x:
-                cls[x] = cls[cls[x]]
-                x = cls[x]
-            return x
-
-        classes = len(orbit)
-        for e, t in zip(by_length, touches):
-            if r in t:
-                mv = e.movement()
-                joins = False
-                for j, x in mv.items():
-                    if j in cls:
-                        a, b = find(j), find(x)
-                        if a != b:
-                            cls[a] = b
-                            classes -= 1
-                            joins = True
-                if joins or len(mine) < 1000 or any(per_point.get(j, 8) < 8 for j in mv):
-                    mine.append(e)
-                    for j in mv:
-                        if j in per_point:
-                            per_point[j] += 1
-        cycles3 = _three_cycles(mine)
-        conj = sorted(mine + [t[3] for t in cycles3], key=lambda e: e.length)
-        conj += [e.inverse() for e in conj]
-        base = _base_three_cycles(orbit, cycles3, conj)
+        base = _orbit_base(k, orbit, r, by_length, touches, [j for j in orbit if R[j] != j])
         if base is None:
             return "cover"
         u, v, g = base
         plan += _place_tokens(dest, orbit, u, v, g)
     assert all(dest[j] == j for j in range(k))
+    return plan
+
+
+def _orbit_base(k: int, orbit: list[int], r: int, by_length: Sequence[_Elt], touches, need):
+    """:func:`_base_three_cycles` for one orbit (label r), from the elements
+    (sorted by length) that move it."""
+    # the shortest elements moving this orbit (others cannot help here), for
+    # every point of it the few shortest that move it, and every element that
+    # joins two classes of what was chosen (so that they stay transitive)
+    mine, per_point = [], dict.fromkeys(orbit, 0)
+    cls = {j: j for j in orbit}
+
+    def find(x: int) -> int:
+        while cls[x] != x:
+            cls[x] = cls[cls[x]]
+            x = cls[x]
+        return x
+
+    for e, t in zip(by_length, touches):
+        if r in t:
+            mv = e.movement()
+            joins = False
+            for j, x in mv.items():
+                if j in cls:
+                    a, b = find(j), find(x)
+                    if a != b:
+                        cls[a] = b
+                        joins = True
+            if joins or len(mine) < 1000 or any(per_point.get(j, 8) < 8 for j in mv):
+                mine.append(e)
+                for j in mv:
+                    if j in per_point:
+                        per_point[j] += 1
+    cycles3 = _three_cycles(mine)
+    conj = sorted(mine + [t[3] for t in cycles3], key=lambda e: e.length)
+    conj += [e.inverse() for e in conj]
+    return _base_three_cycles(orbit, cycles3, conj, need=need)
+
+
+def _construct_exceptional(k: int, elements: Sequence[_Elt], target: tuple, label: np.ndarray,
+                           run, max_points: int = 60):
+    """:func:`_construct` when some orbits have no base of 3-cycles (groups
+    such as a rotation group of a long cycle with one free vertex, or
+    Wilson's PGL(2, 5)).  The group acts on those orbits E and, through the
+    signs, on the others: on |E| + 2 (number of other orbits) points, where
+    Schreier-Sims decides membership and Minkwitz' method gives a word h
+    with the right action on E and the right signs; the rest, even on every
+    other orbit and trivial on E, is built from their 3-cycles.  ``run``
+    gives the slot permutation of a list of letters.  Returns the plan,
+    "group" (not in the group generated by ``elements``) or "cover"."""
+    if any(label[j] != label[x] for j, x in enumerate(target)):
+        return "orbit"
+    by_length = sorted(elements, key=lambda e: e.length)
+    touches = [{int(label[j]) for j in e.movement()} for e in by_length]
+    orbits: dict[int, list[int]] = {}
+    for j in range(k):
+        orbits.setdefault(int(label[j]), []).append(j)
+    bases, E = {}, []
+    for r, orbit in orbits.items():
+        if len(orbit) >= 3:
+            b = _orbit_base(k, orbit, r, by_length, touches, orbit)
+            if b is None:
+                E += orbit
+            else:
+                bases[r] = b
+    others = [r for r, orbit in orbits.items() if len(orbit) >= 2 and r in bases or len(orbit) == 2]
+    deg = len(E) + 2 * len(others)
+    if not E or len(E) > max_points:
+        return "cover"
+    at = {j: i for i, j in enumerate(E)}
+    pair = {r: len(E) + 2 * i for i, r in enumerate(others)}
+    bit = {r: r for r in orbits}
+
+    def image(p: Sequence[int]) -> tuple:
+        out = [0] * deg
+        for j, i in at.items():
+            out[i] = at[p[j]]
+        odd = _sign_vector(p, label, bit)
+        for r, i in pair.items():
+            out[i], out[i + 1] = (i + 1, i) if odd >> r & 1 else (i, i + 1)
+        return tuple(out)
+
+    group = _LoopGroup(deg)
+    pool: dict[tuple, _Elt] = {}
+    for e in by_length:
+        img = image(e.perm)
+        if img != group.id and img not in pool:
+            pool[img] = e
+            if not group.contains(img):
+                group.add(img, None)
+    goal = image(target)
+    if not group.contains(goal):
+        return "group"
+    if not group.fill([(img, _expand(e.node)) for img, e in pool.items()]):
+        return "cover"
+    w = group.word_of(goal)
+    if w is None:
+        return "cover"
+    h = _Elt(run(w), ("L", w), len(w))
+    R = _pmul(_pinv(h.perm), target)
+    dest = list(R)
+    plan = [h]
+    for r, (u, v, g) in bases.items():
+        orbit = orbits[r]
+        if any(R[j] != j for j in orbit):
+            plan += _place_tokens(dest, orbit, u, v, g)
+    if any(dest[j] != j for j in range(k)):
+        return "cover"
     return plan
 
 
@@ -2476,7 +2556,7 @@ def _exact_decision(net: _Net, Vc: np.ndarray, C: Sequence[int], target: tuple,
         if h not in basis:
             return "parity", None
         v ^= basis[h]
-    return "ok", (lab, ex.elements(sorted(set(chosen) | set(ex.covering()))))
+    return "ok", (lab, ex.elements(sorted(set(chosen) | set(ex.covering()))), ex)
 
 
 def _loop_word(net: _Net, Vc: np.ndarray, S: Sequence[int], T: Sequence[int], limit: int,
@@ -2534,6 +2614,9 @@ def _loop_word(net: _Net, Vc: np.ndarray, S: Sequence[int], T: Sequence[int], li
     parity_message = ("the permutation has the wrong parity: every loop of the robots is an even "
                       "permutation on some class of robots where an odd one is required")
 
+    def run(letters: list[int]) -> tuple:
+        return tuple(slot[p] for p in _run_ordered(net, C, letters))
+
     def word(plan) -> tuple[str, list[int]]:
         node = None
         for e in plan:
@@ -2542,49 +2625,64 @@ def _loop_word(net: _Net, Vc: np.ndarray, S: Sequence[int], T: Sequence[int], li
 
     if target == tuple(range(k)):
         return "word", W0
+    total = comb(len(Vc), m)
+    if total <= limit:
+        # few configurations: the exact orbits and parities first (a "no" needs
+        # nothing else), then local loops with the generators that join them
+        kind, val = _exact_decision(net, Vc, C, target, ())
+        if kind == "orbit":
+            return "no", orbit_message(val)
+        if kind == "parity":
+            return "no", parity_message
+        label, extra, ex = val
+        local = _local_loops(net, Vc, C)
+        for elements in (local + extra, local + ex.elements()):
+            plan = _construct(k, elements, target, label)
+            if isinstance(plan, list):
+                return word(plan)
+        # orbits without a base of 3-cycles: Schreier-Sims on them and the signs
+        plan = _construct_exceptional(k, elements, target, label, run)
+        if isinstance(plan, list):
+            return word(plan)
+        if plan == "group":
+            return "no", ("the permutation is not in the group of loops at the goal positions "
+                          "(computed exactly: Schreier-Sims on the orbits without 3-cycles)")
+        # an orbit without a base of 3-cycles: decide by Schreier-Sims
+        if k > group_robots:
+            return "undecided", (f"the group of loops has an orbit without 3-cycles found, and {k} "
+                                 f"robots are more than {group_robots} for Schreier-Sims")
+        w = _group_word(net, Vc, S, T, limit)
+        if w is None:
+            return "no", ("the permutation is not in the group of loops at the goal positions "
+                          "(computed exactly)")
+        if w == "undecided":
+            return "undecided", "Minkwitz' method did not find words for the group of loops"
+        return "word", w
     local = _local_loops(net, Vc, C)
     if local:
         plan = _construct(k, local, target, _orbit_labels(k, (e.perm for e in local)))
         if isinstance(plan, list):
             return word(plan)
-    if comb(len(Vc), m) > limit:
-        ball = _goal_loop_group(net, Vc, C, limit, chain=False, partial=True)
-        more = local + _cycle_rotations(net, Vc, C) + [_Elt(p, ("L", w), len(w)) for p, w in ball.pool]
-        plan = _construct(k, more, target, _orbit_labels(k, (e.perm for e in more)))
-        if isinstance(plan, list):
-            return word(plan)
-        if comb(len(Vc), m) * (k + net.N) <= exact_cells:
-            kind, val = _exact_decision(net, Vc, C, target, more)
-            if kind == "orbit":
-                return "no", orbit_message(val)
-            if kind == "parity":
-                return "no", parity_message
-            label, extra = val
-            plan = _construct(k, more + extra, target, label)
-            if isinstance(plan, list):
-                return word(plan)
-            return "undecided", (f"the group of loops has an orbit without 3-cycles found "
-                                 f"({k} robots, {comb(len(Vc), m)} sets of free vertices)")
-        return "undecided", (f"the loops near essential vertices and short cycles do not realise "
-                             f"the permutation, and the {comb(len(Vc), m)} sets of free vertices are "
-                             f"more than {limit} to compute all loops")
-    pool = _ExactLoops(net, Vc, C).elements()
-    label = _orbit_labels(k, (e.perm for e in pool))
-    plan = _construct(k, local + pool, target, label)
-    if plan == "orbit":
-        return "no", orbit_message(next(j for j, x in enumerate(target) if label[j] != label[x]))
-    if plan == "parity":
-        return "no", parity_message
+    ball = _goal_loop_group(net, Vc, C, limit, chain=False, partial=True)
+    more = local + _cycle_rotations(net, Vc, C) + [_Elt(p, ("L", w), len(w)) for p, w in ball.pool]
+    plan = _construct(k, more, target, _orbit_labels(k, (e.perm for e in more)))
     if isinstance(plan, list):
         return word(plan)
-    # an orbit without a base of 3-cycles: decide by Schreier-Sims
-    if k > group_robots:
-        return "undecided", (f"the group of loops has an orbit without 3-cycles found, and {k} robots "
-                             f"are more than {group_robots} for Schreier-Sims")
-    w = _group_word(net, Vc, S, T, limit)
-    if w is None:
-        return "no", ("the permutation is not in the group of loops at the goal positions "
-                      "(computed exactly)")
-    if w == "undecided":
-        return "undecided", "Minkwitz' method did not find words for the group of loops"
-    return "word", w
+    if total * (k + net.N) <= exact_cells:
+        kind, val = _exact_decision(net, Vc, C, target, more)
+        if kind == "orbit":
+            return "no", orbit_message(val)
+        if kind == "parity":
+            return "no", parity_message
+        label, extra, _ = val
+        plan = _construct(k, more + extra, target, label)
+        if isinstance(plan, list):
+            return word(plan)
+        plan = _construct_exceptional(k, more + extra, target, label, run)
+        if isinstance(plan, list):
+            return word(plan)
+        return "undecided", (f"the group of loops has an orbit without 3-cycles found "
+                             f"({k} robots, {total} sets of free vertices)")
+    return "undecided", (f"the loops near essential vertices and cycles do not realise the "
+                         f"permutation, and the {total} sets of free vertices are more than "
+                         f"{limit} to compute all loops")
