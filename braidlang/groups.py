@@ -134,7 +134,7 @@ def _engine_presentation(H: Graph, n: int, order, ubase, simplify_factors: bool,
             if key not in nf:
                 nf[key] = Pile(H).extend(word).normal_form()
             word = nf[key]
-        gens.append(Generator(f"g{i + 1}", Motion(H, start, word, check=False), d))
+        gens.append(Generator(f"g{i + 1}", Motion.trusted(H, start, tuple(word)), d))
 
     def rewriter(loop: Motion) -> Word:
         w, end = top.walk(tuple(loop.start_idx), loop.word)
@@ -221,7 +221,7 @@ def _ordered_presentation(H: Graph, n: int, order, pos, simplify_factors: bool,
         word = inv + tuple(w) + conj if conj else tuple(w)
         if len(word) > 8:  # RAAG normal form: homotopic, valid, shorter (as for B_n)
             word = Pile(H).extend(word).normal_form()
-        gens.append(Generator(f"g{i + 1}", Motion(H, spos, word, ordered=True, check=False), d))
+        gens.append(Generator(f"g{i + 1}", Motion.trusted(H, spos, tuple(word), ordered=True), d))
 
     def rewriter(loop: Motion) -> Word:
         w, _ = top.walk(tuple(enumerate(loop.start_idx)), loop.word)

@@ -78,6 +78,16 @@ class Motion:
         if check:
             self._end = self._run(validate=True)
 
+    @classmethod
+    def trusted(cls, graph: Graph, start_idx: tuple[int, ...], word: tuple[Letter, ...],
+                ordered: bool = False) -> "Motion":
+        """A motion from a valid start (vertex indices, sorted when unordered)
+        and a tuple of int letters known to be a valid motion, taken as they
+        are: the engine makes hundreds of generators per one-edge update."""
+        m = cls.__new__(cls)
+        m.graph, m.start_idx, m.word, m.ordered, m._end = graph, start_idx, word, bool(ordered), None
+        return m
+
     # ---------------------------------------------------------- construction
     @classmethod
     def constant(cls, graph: Graph, config: Iterable, ordered: bool = False) -> "Motion":
