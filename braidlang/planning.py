@@ -2113,10 +2113,41 @@ def _region_loops(net: _Net, C: Sequence[int], slot: dict[int, int], Q: list[int
     radj = {v: [w for w in A.indices[A.indptr[v]:A.indptr[v + 1]].tolist() if w in Rset] for v in Rset}
     start = tuple(pos[j] for j in inside)
     home = frozenset(start)
+    where = {p: i for i, p in enumerate(start)}
+    # 3-cycles and transpositions: the first ``keep``, and any that joins two
+    # classes of the robots so far (so that the kept ones connect the region);
+    # the search ends when they connect all the region's robots
+    cls = list(range(len(start)))
+    classes = len(start)
+
+    def find(x: int) -> int:
+        while cls[x] != x:
+            cls[x] = cls[cls[x]]
+            x = cls[x]
+        return x
+
+    good: list[tuple] = []
+    others: list[tuple] = []
+
+    def consider(t: tuple) -> None:
+        nonlocal classes
+        ctype = sorted(len(c) for c in _cycles_of([where[p] for p in t]))
+        if ctype in ([2], [3]):
+            joins = False
+            for i, p in enumerate(t):
+                a, b = find(i), find(where[p])
+                if a != b:
+                    cls[a] = b
+                    classes -= 1
+                    joins = True
+            if joins or len(good) < keep:
+                good.append(t)
+        elif len(others) < max(1, keep - len(good)):
+            others.append(t)
+
     par = {start: None}
     queue = deque([start])
-    loops = []
-    while queue and len(par) < max_states:
+    while queue and len(par) < max_states and not (classes == 1 and len(good) >= keep):
         s = queue.popleft()
         occ = set(s)
         for i, x in enumerate(s):
@@ -2129,38 +2160,7 @@ def _region_loops(net: _Net, C: Sequence[int], slot: dict[int, int], Q: list[int
                 par[t] = s
                 queue.append(t)
                 if frozenset(t) == home:
-                    loops.append(t)
-    if not loops:
-        return []
-
-    def cycle_type(t):
-        where = {p: i for i, p in enumerate(start)}
-        return sorted(len(c) for c in _cycles_of([where[p] for p in t]))
-
-    # 3-cycles and transpositions: the first ``keep``, and any that joins two
-    # classes of the robots so far (so that the kept ones connect the region)
-    cls = list(range(len(start)))
-
-    def find(x: int) -> int:
-        while cls[x] != x:
-            cls[x] = cls[cls[x]]
-            x = cls[x]
-        return x
-
-    where = {p: i for i, p in enumerate(start)}
-    good, others = [], []
-    for t in loops:
-        if cycle_type(t) in ([2], [3]):
-            joins = False
-            for i, p in enumerate(t):
-                a, b = find(i), find(where[p])
-                if a != b:
-                    cls[a] = b
-                    joins = True
-            if joins or len(good) < keep:
-                good.append(t)
-        elif len(others) < max(1, keep - len(good)):
-            others.append(t)
+                    consider(t)
     Qinv = [-x for x in reversed(Q)]
     out = []
     for t in good + others:
