@@ -2489,6 +2489,102 @@ class _ExactLoops:
         return ((onehot.sum(axis=0) - cycles) % 2).astype(bool)
 
 
+def _tagged_orbits(net: _Net, Vc: np.ndarray, C: Sequence[int], max_cells: int = 10 ** 7):
+    """The exact orbits of the group of loops at C without enumerating
+    configurations, or None if the component is too big (N^2 > max_cells).
+
+    Follow one robot (the others are indistinguishable for where it can go):
+    while it stands at p the free vertices move freely inside each component
+    of G - p (the unordered configurations of a connected graph are
+    connected), so a state is p and the number of free vertices in each
+    component of G - p.  It steps to a neighbour q when q's component K has
+    a free vertex; then p is free, the free vertices outside K are in the
+    component of G - q that holds p, and the other c - 1 of K may be placed
+    anywhere in K - q beforehand: in any of its parts (components of G - q
+    inside K, or the part joined to p), within their sizes.  Robot j can be
+    taken to slot j' by a loop iff the state (C[j'], holes of C) is reached
+    from (C[j], holes of C).  Moves are reversible, so the states fall into
+    classes and the orbits are read off them."""
+    N = net.N
+    Vc = [int(v) for v in Vc]
+    if len(Vc) ** 2 > max_cells:
+        return None
+    Vset = set(Vc)
+    holes0 = sorted(Vset - set(C))
+    m = len(holes0)
+    A = net.A
+    nbrs = {v: A.indices[A.indptr[v]:A.indptr[v + 1]].tolist() for v in Vc}
+    comp: dict[int, np.ndarray] = {}
+    for p in Vc:
+        alive = np.zeros(N, dtype=bool)
+        alive[Vc] = True
+        alive[p] = False
+        lab = connected_components(mask_adjacency(A, alive, net.rows), directed=False)[1].astype(np.int64)
+        lab[~alive] = -1
+        comp[p] = lab
+    idx = np.arange(N)
+    parts: dict[tuple[int, int], tuple[list[int], list[int]]] = {}
+
+    def parts_of(p: int, q: int):
+        key = (p, q)
+        if key not in parts:
+            inside = (comp[p] == comp[p][q]) & (idx != q)
+            vals, sizes = np.unique(comp[q][inside], return_counts=True)
+            parts[key] = (vals.tolist(), sizes.tolist())
+        return parts[key]
+
+    def state(p: int, holes: Iterable[int]):
+        cnt: dict[int, int] = {}
+        for h in holes:
+            c = int(comp[p][h])
+            cnt[c] = cnt.get(c, 0) + 1
+        return p, tuple(sorted(cnt.items()))
+
+    def spread(n: int, vals: list[int], sizes: list[int], i: int = 0):
+        """All ways to put n free vertices into the parts vals[i:]."""
+        if n == 0:
+            yield ()
+            return
+        for j in range(i, len(vals)):
+            for rest in spread(n - 1, vals, sizes, j):
+                yield ((vals[j],) + rest)
+
+    cls: dict = {}
+    starts = [state(c, holes0) for c in C]
+    for s0 in starts:
+        if s0 in cls:
+            continue
+        cls[s0] = s0
+        stack = [s0]
+        while stack:
+            p, d = stack.pop()
+            dd = dict(d)
+            for q in nbrs[p]:
+                K = int(comp[p][q])
+                c = dd.get(K, 0)
+                if c == 0:
+                    continue
+                P = int(comp[q][p])
+                vals, sizes = parts_of(p, q)
+                cap = dict(zip(vals, sizes))
+                base = m - c + 1
+                for put in spread(c - 1, vals, sizes):
+                    new: dict[int, int] = {P: base}
+                    ok = True
+                    for x in put:
+                        new[x] = new.get(x, 0) + 1
+                        if new[x] - (base if x == P else 0) > cap[x]:
+                            ok = False
+                            break
+                    if not ok:
+                        continue
+                    t = (q, tuple(sorted(new.items())))
+                    if t not in cls:
+                        cls[t] = s0
+                        stack.append(t)
+    return np.array([starts.index(cls[s]) for s in starts])
+
+
 def _exact_decision(net: _Net, Vc: np.ndarray, C: Sequence[int], target: tuple,
                     have: Sequence[_Elt]):
     """Orbits and parity span of all loops at C (:class:`_ExactLoops`):
@@ -2589,9 +2685,14 @@ def _loop_word(net: _Net, Vc: np.ndarray, S: Sequence[int], T: Sequence[int], li
        C(N, free) * (robots + N) <= ``exact_cells``, the generators in
        arrays decide as in 2.
 
+    In step 3 the exact orbits come first, from :func:`_tagged_orbits`
+    (one robot followed through states "its place, free vertices per
+    component of G minus it", N^2 <= 10^7): a robot outside its orbit is an
+    exact "no" at any number of configurations.
+
     "undecided" remains only (a) when C(N, free) * (robots + N) exceeds
-    ``exact_cells`` (e.g. 10^3 vertices with 3 free) and the loops of step 3
-    do not realise the permutation (by Kornhauser-Miller-Spirakis they do
+    ``exact_cells`` (e.g. 10^3 vertices with 3 free), the orbits allow the
+    permutation and the loops of step 3 do not realise it (by Kornhauser-Miller-Spirakis they do
     always exist on a 2-connected graph that is not a cycle with 2 or more
     free vertices, but we have no proof that our local loops generate them;
     trees and long bridges are where they may not), or (b) when an orbit of
@@ -2658,6 +2759,12 @@ def _loop_word(net: _Net, Vc: np.ndarray, S: Sequence[int], T: Sequence[int], li
         if w == "undecided":
             return "undecided", "Minkwitz' method did not find words for the group of loops"
         return "word", w
+    # many configurations: the exact orbits by following one robot
+    tagged = _tagged_orbits(net, Vc, C)
+    if tagged is not None:
+        for j, x in enumerate(target):
+            if tagged[j] != tagged[x]:
+                return "no", orbit_message(j)
     local = _local_loops(net, Vc, C)
     if local:
         plan = _construct(k, local, target, _orbit_labels(k, (e.perm for e in local)))

@@ -885,9 +885,9 @@ def test_exact_loop_arrays_agree_with_the_tuple_pool():
 
 
 def test_beyond_the_configuration_limit():
-    """Over ``group_limit`` sets of free vertices: local loops, cycle
-    rotations and the array generators still decide; with nothing exact
-    allowed the answer is an honest "undecided", never a wrong one."""
+    """Over ``group_limit`` sets of free vertices: the followed robot's
+    orbits, local loops, cycle rotations and the array generators still
+    decide, even with no configurations enumerated (exact_cells=0)."""
     from braidlang import planning as P
     G = caterpillar(20)
     S = [v for v in G.vertices if v not in ("s1", "l1")]
@@ -898,8 +898,9 @@ def test_beyond_the_configuration_limit():
         P.plan_ordered_motion(G, S, T, exhaustive_limit=0, search_limit=0, group_limit=10)
     net = P._net(G)
     Si, Ti = [G.index(v) for v in S], [G.index(v) for v in T]
+    # nothing enumerated at all: the exact orbits of one followed robot say no
     kind, why = P._loop_word(net, np.arange(G.num_vertices), Si, Ti, 10, exact_cells=0)
-    assert kind == "undecided" and "more than 10" in why
+    assert kind == "no" and "can never reach its goal" in why
     # feasible goals are planned without the exact generators
     rng = random.Random(4)
     for G, m in [(grid(6, 7), 2), (theta(4, 9), 2), (generalized_petersen(20, 3), 2)]:
@@ -938,3 +939,28 @@ def test_constructive_decision_agrees_with_schreier_sims(seed, kind, m):
     assert (kind_ == "word") == (exact is not None)
     if kind_ == "word":
         assert tuple(Motion(G, S, val, ordered=True, check=True).end_idx) == tuple(T)
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.integers(0, 10 ** 6), st.sampled_from(["tree", "sparse", "dense"]), st.integers(1, 4))
+def test_tagged_orbits_are_the_orbits_of_the_loop_group(seed, kind, m):
+    """Hypothesis: following one robot through (its place, free vertices per
+    component of G minus it) gives exactly the orbits of all the Schreier
+    generators of the configuration graph."""
+    from braidlang import planning as P
+    rng = random.Random(seed)
+    nv = rng.randint(6, 18)
+    if kind == "tree":
+        G = random_tree(nv - 1, seed=seed)
+    else:
+        es = [(str(rng.randrange(i)), str(i)) for i in range(1, nv)]
+        es += [tuple(map(str, rng.sample(range(nv), 2))) for _ in range(nv // 4 if kind == "sparse" else nv)]
+        G = Graph.from_edges([str(i) for i in range(nv)], es)
+    N = G.num_vertices
+    if N - m < 1:
+        return
+    C = sorted(rng.sample(range(N), N - m))
+    net = P._net(G)
+    a = P._ExactLoops(net, np.arange(N), C).orbit_labels().tolist()
+    b = P._tagged_orbits(net, np.arange(N), C).tolist()
+    assert len(set(zip(a, b))) == len(set(a)) == len(set(b))
