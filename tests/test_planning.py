@@ -592,10 +592,12 @@ def test_ordered_parity_obstruction_for_many_robots():
     goal = [start[1], start[0]] + start[2:]
     with pytest.raises(PlanningError, match="wrong parity"):
         P.plan_ordered_motion(G, start, goal)
-    # the check itself: an even permutation passes it
+    # an even permutation passes it and is built
     net = P._net(G)
-    assert P._loop_obstruction(net, np.arange(40), [G.index(v) for v in start],
-                               [G.index(v) for v in start[1:3] + start[:1] + start[3:]], 10 ** 6) is None
+    kind, w = P._loop_word(net, np.arange(40), [G.index(v) for v in start],
+                           [G.index(v) for v in start[1:3] + start[:1] + start[3:]], 10 ** 6)
+    assert kind == "word"
+    check_ordered(G, Motion(G, start, w, ordered=True), start, start[1:3] + start[:1] + start[3:])
 
 
 def test_ordered_orbit_obstruction_for_many_robots():
