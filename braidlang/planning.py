@@ -1602,7 +1602,7 @@ def _conjugate(g: _Elt, c: _Elt) -> _Elt:
 
 
 def _base_three_cycles(orbit: Sequence[int], cycles3, conjugators: Sequence[_Elt],
-                       seeds: int = 6, need: Iterable[int] | None = None):
+                       seeds: int = 12, need: Iterable[int] | None = None):
     """(u, v, g) with g[x] an element realising the 3-cycle (u v x) for every x
     of ``orbit`` other than u, v; or None.  Found by a shortest-word search over
     the third point: conjugating (u v x) by an element c that maps {u, v} to
@@ -1614,6 +1614,7 @@ def _base_three_cycles(orbit: Sequence[int], cycles3, conjugators: Sequence[_Elt
     need = O if need is None else set(need)
     mine = sorted((t for t in cycles3 if t[0] in O), key=lambda t: t[3].length)
     tried = set()
+    found = None
     for a, b, c, t in mine:
         if len(tried) >= seeds:
             break
@@ -1661,7 +1662,11 @@ def _base_three_cycles(orbit: Sequence[int], cycles3, conjugators: Sequence[_Elt
                 best[y] = e
                 heapq.heappush(heap, (nl, y))
         if need <= done | {u, v}:
-            return u, v, best
+            cost = sum(best[x].length for x in need if x not in (u, v))
+            if found is None or cost < found[0]:
+                found = (cost, u, v, best)
+    if found is not None:  # the base with the shortest words for what must move
+        return found[1:]
     if mine:
         return _base_by_states(O, mine, conjugators, need=need)
     return None
