@@ -539,11 +539,15 @@ class SplitSub(Sub):
         self.ycomp_of = {w: ci for ci, (vs_, _) in enumerate(ycomps) for w in vs_}
         ydists = _distributions(k - 1, [len(c[0]) for c in ycomps])
         ys: list[_Space] = []
+        # a generators-only sub needs of its edge spaces only their bases (the
+        # graph of components and the stable letters): no relators, no Tietze
+        yget = (lambda vs_, es_, t: engine.rsub(vs_, es_, t)) if gens_only else \
+            (lambda vs_, es_, t: engine.ysub(vs_, es_, t, vset, eset))
         for d in ydists:
             factors, fcomp = [], []
             for ci, t in enumerate(d):
                 if t:
-                    factors.append(engine.ysub(ycomps[ci][0], ycomps[ci][1], t, vset, eset))
+                    factors.append(yget(ycomps[ci][0], ycomps[ci][1], t))
                     fcomp.append(ci)
             ys.append(_Space(d, factors, fcomp))
         # graph of components: Y_b joins the space of c_b + u to that of c_b + v
@@ -1020,8 +1024,9 @@ class Engine:
                    simplify_factors=self.simplify_factors, _subs=dict(self.subs))
         E.gsubs = dict(self.gsubs)
         E.extended = True
-        if "normal_forms" in self.__dict__:  # motions of the old edges stay valid
-            E.__dict__["normal_forms"] = dict(self.__dict__["normal_forms"])
+        for memo in ("normal_forms", "normal_forms_by_id"):  # motions of the old edges stay valid
+            if memo in self.__dict__:
+                E.__dict__[memo] = dict(self.__dict__[memo])
         return E
 
     def short_gens(self, s) -> list[Word]:

@@ -122,9 +122,21 @@ def _engine_presentation(H: Graph, n: int, order, ubase, simplify_factors: bool,
     start = ubase if ubase is not None else b0
     gens = []
     inv = tuple(-x for x in reversed(conj))
+    nf = E.__dict__.setdefault("normal_forms", {})  # shared with extensions below
+    # the same, keyed by the identity of the engine's word (with the word kept,
+    # so the id stays its own): an extended engine's top passes the old
+    # generators' word objects on unchanged, and hashing ~100-letter tuples
+    # was most of this loop in an incremental update
+    nf_id = E.__dict__.setdefault("normal_forms_by_id", {})
     for i, (w, d) in enumerate(zip(top.gens, top.descs)):
-        word = inv + tuple(w) + conj if conj else w
-        nf = E.__dict__.setdefault("normal_forms", {})  # shared with extensions below
+        if conj:
+            word = inv + tuple(w) + conj
+        else:
+            got = nf_id.get(id(w))
+            if got is not None and got[0] is w and got[1] == start:
+                gens.append(Generator(f"g{i + 1}", Motion.trusted(H, start, got[2]), d))
+                continue
+            word = w
         if len(word) > 8:
             # the RAAG normal form: a homotopic loop that is still a valid motion
             # (it commutes steps of different robots on disjoint edges and
@@ -134,7 +146,10 @@ def _engine_presentation(H: Graph, n: int, order, ubase, simplify_factors: bool,
             if key not in nf:
                 nf[key] = Pile(H).extend(word).normal_form()
             word = nf[key]
-        gens.append(Generator(f"g{i + 1}", Motion.trusted(H, start, tuple(word)), d))
+        word = tuple(word)
+        if not conj:
+            nf_id[id(w)] = (w, start, word)
+        gens.append(Generator(f"g{i + 1}", Motion.trusted(H, start, word), d))
 
     def rewriter(loop: Motion) -> Word:
         w, end = top.walk(tuple(loop.start_idx), loop.word)

@@ -54,13 +54,20 @@ def normalize_relators(relators: Iterable, names: tuple[str, ...] | None = None)
     cache = _NORMAL
     if len(cache) > _NORMAL_MAX:
         cache.clear()
-    get = cache.get
+    if len(_NORMAL_ID) > _NORMAL_MAX:
+        _NORMAL_ID.clear()
+    get, get_id = cache.get, _NORMAL_ID.get
     for r in relators:
         letters = r if type(r) is tuple else (r.letters if isinstance(r, Word) else tuple(r))
-        got = get(letters)
-        if got is None:  # the words kept are of Python ints, whatever came in
-            w = tuple(cyclic_reduce([int(x) for x in letters]))
-            got = cache[letters] = (w, _fingerprint(w))
+        hit = get_id(id(letters))
+        if hit is not None and hit[0] is letters:
+            got = hit[1]
+        else:
+            got = get(letters)
+            if got is None:  # the words kept are of Python ints, whatever came in
+                w = tuple(cyclic_reduce([int(x) for x in letters]))
+                got = cache[letters] = (w, _fingerprint(w))
+            _NORMAL_ID[id(letters)] = (letters, got)
         w, key = got
         if not w:
             continue
@@ -81,6 +88,10 @@ def normalize_relators(relators: Iterable, names: tuple[str, ...] | None = None)
 # rotations (Booth's algorithm) were a fifth of its time
 _NORMAL: dict[tuple[int, ...], tuple[tuple[int, ...], tuple[int, ...]]] = {}
 _NORMAL_MAX = 400_000
+# the same by the identity of the relator tuple (kept alive with its entry, so
+# the id is its own): the engine's extended top passes the old relator objects
+# on unchanged, and hashing their letters was most of the lookups
+_NORMAL_ID: dict[int, tuple[tuple[int, ...], tuple[tuple[int, ...], tuple[int, ...]]]] = {}
 
 
 class Presentation:
