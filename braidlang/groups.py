@@ -23,7 +23,7 @@ in order (each with as many robots as fit), and the trace says which.
 >>> B.num_generators, B.num_relators, B.abelian_invariants()
 (1, 0, [0])
 >>> B.generators[0].description
-'two robots swap at v using edges 2, 1, 0'
+'the robots at 1 and v exchange places, passing at v [made as: two robots swap at v using edges 2, 1, 0]'
 """
 from __future__ import annotations
 
