@@ -505,7 +505,8 @@ def _check_decision_on_all_graphs(sizes, per_case: int = 3) -> int:
     free vertices: feasible goals (reachable in OD) get a valid motion,
     unreachable ones a PlanningError, with no search fallback and no
     exhaustive search (exhaustive_limit=0, search_limit=0)."""
-    from braidlang import planning as P
+    from braidlang import loop_group as P
+    from braidlang.planning import plan_ordered_motion
     checked = 0
     for nv in sizes:
         for G in _small_connected_graphs(nv):
@@ -522,11 +523,11 @@ def _check_decision_on_all_graphs(sizes, per_case: int = 3) -> int:
                 goals.append(rng.choice(sorted(reach)))
                 for t in goals:
                     if t in reach:
-                        m_ = P.plan_ordered_motion(G, list(s), list(t), exhaustive_limit=0, search_limit=0)
+                        m_ = plan_ordered_motion(G, list(s), list(t), exhaustive_limit=0, search_limit=0)
                         assert tuple(Motion(G, list(s), m_.word, ordered=True).end_idx) == t
                     else:
                         with pytest.raises(PlanningError, match="cannot pass|no motion exists"):
-                            P.plan_ordered_motion(G, list(s), list(t), exhaustive_limit=0, search_limit=0)
+                            plan_ordered_motion(G, list(s), list(t), exhaustive_limit=0, search_limit=0)
                     # and the group decision on its own (it also runs where swaps succeed)
                     w = P._group_word(P._net(G), np.arange(nv), list(s), list(t), 10 ** 6)
                     if t in reach:
@@ -569,7 +570,8 @@ def test_ordered_one_free_vertex_parity_on_a_bipartite_graph():
     """Wilson (1974): on the 3 x 3 grid (2-connected, bipartite, not a cycle)
     with one free vertex, the loops at a configuration realise exactly the
     even permutations of the 8 robots."""
-    from braidlang import planning as P
+    from braidlang import loop_group as P
+    from braidlang.planning import plan_ordered_motion
     G = grid(3, 3)
     C = list(range(8))
     group = P._goal_loop_group(P._net(G), np.arange(9), C, 10 ** 6)
@@ -577,21 +579,22 @@ def test_ordered_one_free_vertex_parity_on_a_bipartite_graph():
     start = [G.vertices[i] for i in C]
     swapped = [start[1], start[0]] + start[2:]
     with pytest.raises(PlanningError, match="no motion exists"):
-        P.plan_ordered_motion(G, start, swapped, exhaustive_limit=0, search_limit=0)
+        plan_ordered_motion(G, start, swapped, exhaustive_limit=0, search_limit=0)
     cyc3 = [start[1], start[2], start[0]] + start[3:]
-    check_ordered(G, P.plan_ordered_motion(G, start, cyc3, exhaustive_limit=0), start, cyc3)
+    check_ordered(G, plan_ordered_motion(G, start, cyc3, exhaustive_limit=0), start, cyc3)
 
 
 def test_ordered_parity_obstruction_for_many_robots():
     """39 robots on the 5 x 8 grid (2-connected, bipartite, one free vertex):
     beyond the Schreier-Sims size, the parity condition still proves that a
     single exchange is impossible (Wilson 1974)."""
-    from braidlang import planning as P
+    from braidlang import loop_group as P
+    from braidlang.planning import plan_ordered_motion
     G = grid(5, 8)
     start = list(G.vertices[:39])
     goal = [start[1], start[0]] + start[2:]
     with pytest.raises(PlanningError, match="wrong parity"):
-        P.plan_ordered_motion(G, start, goal)
+        plan_ordered_motion(G, start, goal)
     # an even permutation passes it and is built
     net = P._net(G)
     kind, w = P._loop_word(net, np.arange(40), [G.index(v) for v in start],
@@ -767,7 +770,7 @@ def test_crowded_bipartite_one_free_single_exchange_is_impossible():
 def test_loop_elements_words_realise_their_permutations():
     """Every loop, 3-cycle and base element carries a word; running the word
     from the goal set moves the robots exactly by the element's permutation."""
-    from braidlang import planning as P
+    from braidlang import loop_group as P
     for G, m in [(grid(5, 8), 1), (theta(3, 7), 1), (random_tree(30, seed=2), 2)]:
         net = P._net(G)
         N = G.num_vertices
@@ -809,7 +812,7 @@ def test_crowded_decision_agrees_with_the_group_order():
     """The 3 x 4 grid with one free vertex (11 robots, bipartite): the
     Schreier-Sims order of the loop group is 11!/2 and the constructive
     decision accepts exactly the even permutations, with valid words."""
-    from braidlang import planning as P
+    from braidlang import loop_group as P
     G = grid(3, 4)
     C = list(range(11))
     assert P._goal_loop_group(P._net(G), np.arange(12), C, 10 ** 6).order() == 39916800 // 2
@@ -858,7 +861,7 @@ def test_random_walk_goals_are_always_planned(seed, family, m):
 def test_exact_loop_arrays_agree_with_the_tuple_pool():
     """:class:`_ExactLoops` (arrays) gives the same generators, orbits and
     sign vectors as :func:`_goal_loop_group`, and its words realise them."""
-    from braidlang import planning as P
+    from braidlang import loop_group as P
     for G, m in [(grid(4, 5), 2), (random_tree(25, seed=3), 2), (theta(3, 5), 1), (caterpillar(8), 3),
                  (petersen(), 2)]:
         net = P._net(G)
@@ -890,14 +893,15 @@ def test_beyond_the_configuration_limit():
     """Over ``group_limit`` sets of free vertices: the followed robot's
     orbits, local loops, cycle rotations and the array generators still
     decide, even with no configurations enumerated (exact_cells=0)."""
-    from braidlang import planning as P
+    from braidlang import loop_group as P
+    from braidlang.planning import plan_ordered_motion
     G = caterpillar(20)
     S = [v for v in G.vertices if v not in ("s1", "l1")]
     T = list(S)
     i, j = T.index("l19"), T.index("s0")
     T[i], T[j] = T[j], T[i]
     with pytest.raises(PlanningError, match="can never reach its goal"):
-        P.plan_ordered_motion(G, S, T, exhaustive_limit=0, search_limit=0, group_limit=10)
+        plan_ordered_motion(G, S, T, exhaustive_limit=0, search_limit=0, group_limit=10)
     net = P._net(G)
     Si, Ti = [G.index(v) for v in S], [G.index(v) for v in T]
     # nothing enumerated at all: the exact orbits of one followed robot say no
@@ -923,7 +927,7 @@ def test_constructive_decision_agrees_with_schreier_sims(seed, kind, m):
     free vertices the constructive decision (orbits, parities, 3-cycles; no
     Schreier-Sims fallback: group_robots=0) answers exactly as Schreier-Sims
     membership in the group of loops, and its words are valid motions."""
-    from braidlang import planning as P
+    from braidlang import loop_group as P
     rng = random.Random(seed)
     nv = rng.randint(8, 14)
     if kind == "tree":
@@ -949,7 +953,7 @@ def test_tagged_orbits_are_the_orbits_of_the_loop_group(seed, kind, m):
     """Hypothesis: following one robot through (its place, free vertices per
     component of G minus it) gives exactly the orbits of all the Schreier
     generators of the configuration graph."""
-    from braidlang import planning as P
+    from braidlang import loop_group as P
     rng = random.Random(seed)
     nv = rng.randint(6, 18)
     if kind == "tree":

@@ -1,0 +1,1716 @@
+"""The group of loops at an unordered configuration C (MATH.md section 5):
+which permutations of the robots standing at C a motion from C back to C can
+make, and the words (motions) that make them.  The ordered planner
+(:func:`braidlang.planning.plan_ordered_motion`) uses it when its swap loops
+and small searches fail: after an unordered motion W0 to the goal set T the
+robots stand permuted, and an ordered motion exists iff that permutation is a
+loop at T (the definition of feasibility, so it holds on every connected
+graph).  Loops act on slots: slot j is "the robot at C[j]"; permutations are
+tuples p (slot j goes to p[j]) and products read left to right, like words.
+
+:func:`_loop_word` decides and builds, in this order:
+
+* Generators.  Local loops Q * L * Q^-1 (:func:`_local_loops`: Q gathers free
+  vertices at a short cycle or an essential vertex, L moves the robots there,
+  a small BFS), rotations of the fundamental cycles (:func:`_cycle_rotations`),
+  and, with at most ``limit`` sets of free vertices, all loops: the Schreier
+  generators of a BFS tree of the unordered configuration graph, one per
+  non-tree step (:class:`_ExactLoops` in arrays, :func:`_goal_loop_group` as
+  tuples; a ball of ``limit`` configurations beyond that).
+* Orbits and parities.  The group is a subgroup of the product of the
+  symmetric groups of its orbits.  The exact orbits come from all the
+  generators, or, at any number of configurations, from one robot followed
+  through the states "its place, free vertices per component of G minus it"
+  (:func:`_tagged_orbits`); a robot outside its orbit is an exact "no".  The
+  sign vector of a permutation on the orbits must lie in the GF(2) span of
+  the generators' sign vectors (else "no": the wrong parity).
+* 3-cycles.  Generators that are 3-cycles, powers of generators with one
+  3-cycle, and products or commutators of two with exactly one common point
+  (:func:`_three_cycles`); conjugating them along an orbit gives a
+  base (u v x) for every x of it (:func:`_base_three_cycles`), so the group
+  contains Alt(orbit) and membership is decided by orbits and parities.  The
+  motion is then: parity-fixing generators, then the robots put in place one
+  by one with the (u v x) (:func:`_construct`, :func:`_place_tokens`).
+* Schreier-Sims.  Orbits without 3-cycles (groups such as Wilson's theta_0
+  with one free vertex, PGL(2, 5) on 6 robots) are decided by a base and
+  strong generating set (:class:`_LoopGroup`) with short words from
+  Minkwitz's method (:func:`_construct_exceptional`, :func:`_group_word`).
+
+Words stay lazy (nested products ``("*", a, b)``, inverses ``("~", a)``,
+letters ``("L", [...])``, see :func:`_expand`) until the end: conjugation
+chains share subwords.  Any word returned is a product of loops whose
+permutations are tracked exactly, so a "word" answer is always right;
+"undecided" remains only where the configurations are too many to compute
+all loops and the loops found do not realise the permutation (see
+:func:`_loop_word`).  bench/README.md ("Motion planning") has the figures.
+
+>>> from braidlang.families import grid      # 2 x 3, bipartite
+>>> net = _net(grid(2, 3))
+>>> kind, w = _loop_word(net, np.arange(6), [0, 1, 2, 3, 4], [1, 2, 0, 3, 4], 100)
+>>> kind, _run_ordered(net, [0, 1, 2, 3, 4], w)
+('word', [1, 2, 0, 3, 4])
+"""
+from __future__ import annotations
+
+from collections import deque
+from math import comb, gcd
+from typing import Iterable, Sequence
+
+import numpy as np
+import scipy.sparse as sp
+from scipy.sparse.csgraph import breadth_first_order, connected_components, dijkstra
+
+from .blockcut import mask_adjacency
+# this module builds on the unordered planner; planning imports it only inside
+# the ordered planner, so there is no cycle at import time
+from .planning import _Net, _matching, _net, _run_ordered, _slide_pairs
+from .progress import progress
+
+# ---- the exact decision: the group of loops at the goal set
+
+
+def _wmul(a, b):
+    return b if a is None else a if b is None else ("*", a, b)
+
+
+def _winv(a):
+    return None if a is None else ("~", a)
+
+
+def _reduced(a: list[int], b: list[int], invert: bool = True) -> list[int]:
+    """a followed by b^-1 (or by b if not ``invert``), freely reduced."""
+    out = list(a)
+    for x in ((-y for y in reversed(b)) if invert else b):
+        if out and out[-1] == -x:
+            out.pop()
+        else:
+            out.append(x)
+    return out
+
+
+def _expand(node) -> list[int]:
+    """The letters of a lazy word (nested products and inverses), freely
+    reduced: a step followed by its reverse is no motion at all."""
+    out: list[int] = []
+    stack = [(node, False)]
+    while stack:
+        n, inv = stack.pop()
+        if n is None:
+            continue
+        tag = n[0]
+        if tag == "L":
+            for x in ((-y for y in reversed(n[1])) if inv else n[1]):
+                if out and out[-1] == -x:
+                    out.pop()
+                else:
+                    out.append(x)
+        elif tag == "~":
+            stack.append((n[1], not inv))
+        elif inv:  # (a b)^-1 = b^-1 a^-1: b^-1 first, so pushed last
+            stack.append((n[1], True))
+            stack.append((n[2], True))
+        else:
+            stack.append((n[2], False))
+            stack.append((n[1], False))
+    return out
+
+
+class _LoopGroup:
+    """A base and strong generating set (deterministic Schreier-Sims, built
+    incrementally) of a group of permutations of ``range(k)``, each element
+    carrying a word that realises it.  Permutations are tuples p (point j goes
+    to p[j]); products read left to right (``a`` then ``b``), like words.
+
+    sympy's PermutationGroup decides membership too, but gives no words; here
+    the words are the point (they are the motions).
+
+    >>> G = _LoopGroup(3)
+    >>> G.add((1, 0, 2), ("L", [1])); G.add((0, 2, 1), ("L", [2]))
+    >>> G.order(), G.contains((2, 1, 0))
+    (6, True)
+    """
+
+    def __init__(self, k: int):
+        self.k = k
+        self.id = tuple(range(k))
+        self.base: list[int] = []
+        self.gens: list[list[tuple]] = []  # gens[i]: (p, word) generating the i-th stabiliser
+        self.trans: list[dict] = []  # trans[i][beta] = (p, p^-1, word), p maps base[i] to beta
+        self.queue: list[tuple[int, int, int]] = []  # (level, beta, generator index) to check
+
+    @staticmethod
+    def _mul(a: tuple, b: tuple) -> tuple:
+        return tuple(map(b.__getitem__, a))
+
+    def _inv(self, a: tuple) -> tuple:
+        r = [0] * self.k
+        for j, x in enumerate(a):
+            r[x] = j
+        return tuple(r)
+
+    def _strip(self, p: tuple, w, start: int = 0):
+        """(residue, its word, the level where it stopped)."""
+        ident = self.id
+        for i in range(start, len(self.base)):
+            if p == ident:
+                return p, w, len(self.base)
+            e = self.trans[i].get(p[self.base[i]])
+            if e is None:
+                return p, w, i
+            p = tuple(map(e[1].__getitem__, p))
+            w = _wmul(w, _winv(e[2]))
+        return p, w, len(self.base)
+
+    def add(self, p: tuple, word) -> None:
+        """Add a generator (with its word) and complete the chain."""
+        self._insert(p, word, 0)
+        self._close()
+
+    def _insert(self, p: tuple, w, start: int) -> None:
+        p, w, j = self._strip(p, w, start)
+        if p == self.id:
+            return
+        w = None  # the chain decides; words come from :meth:`fill` (chain words grow exponentially)
+        if j == len(self.base):
+            b = next(x for x in range(self.k) if p[x] != x)
+            self.base.append(b)
+            self.gens.append([])
+            self.trans.append({b: (self.id, self.id, None)})
+        for level in range(j + 1):
+            self.gens[level].append((p, w))
+            g = len(self.gens[level]) - 1
+            self.queue.extend((level, beta, g) for beta in self.trans[level])
+
+    def _close(self) -> None:
+        while self.queue:
+            level, beta, g = self.queue.pop()
+            s, sw = self.gens[level][g]
+            T = self.trans[level]
+            e = T[beta]
+            gamma = s[beta]
+            if gamma not in T:
+                p = self._mul(e[0], s)
+                T[gamma] = (p, self._inv(p), None)
+                self.queue.extend((level, gamma, h) for h in range(len(self.gens[level])))
+                continue
+            f = T[gamma]
+            p = self._mul(self._mul(e[0], s), f[1])
+            if p != self.id:
+                self._insert(p, None, level + 1)
+
+    def contains(self, p: Sequence[int]) -> bool:
+        return self._strip(tuple(p), None)[0] == self.id
+
+    def fill(self, pool: Sequence[tuple[tuple, list[int]]], tries: int = 20000,
+             max_len: int = 100000, seed: int = 0) -> bool:
+        """Short words for a transversal of every level, from the words of
+        ``pool`` (elements with their letters), by Minkwitz's method (1998):
+        sift elements, keeping at each level the shortest word found for each
+        point of the orbit, and sift random products of what is kept until
+        every orbit point has a word.  The chain's own transversals are
+        products of products and their words grow exponentially with the
+        depth (10^8 letters for 24 robots on a 5 x 5 grid); these stay near
+        depth x (the pool's word length).  False if ``tries`` products did
+        not fill the tables."""
+        import random
+        rng = random.Random(seed)
+        base, ident = self.base, self.id
+        tab: list[dict] = [{b: (ident, ident, [])} for b in base]
+        missing = sum(len(T) for T in self.trans) - len(base)
+        kept: list[tuple[tuple, list[int]]] = []
+
+        def sift(p: tuple, w: list[int]) -> None:
+            nonlocal missing
+            for i in range(len(base)):
+                if p == ident or len(w) > max_len:
+                    return
+                beta = p[base[i]]
+                e = tab[i].get(beta)
+                if e is None or len(e[2]) > len(w):
+                    tab[i][beta] = (p, self._inv(p), w)
+                    kept.append((p, w))
+                    if e is None:
+                        missing -= 1
+                        return
+                    p, w = e[0], e[2]  # go on with the longer one it replaces
+                f = tab[i][beta]
+                p = tuple(map(f[1].__getitem__, p))
+                w = _reduced(w, f[2])
+
+        for p, w in pool:
+            sift(p, w)
+            sift(self._inv(p), [-x for x in reversed(w)])
+            if not missing:
+                break
+        elements = list(pool)
+        t = 0
+        while missing and t < tries:
+            t += 1
+            a = rng.choice(elements if rng.random() < 0.5 or not kept else kept)
+            b = rng.choice(kept if kept else elements)
+            sift(self._mul(a[0], b[0]), _reduced(a[1], b[1], invert=False))
+        self.words = tab
+        return not missing
+
+    def word_of(self, p: Sequence[int]) -> list[int] | None:
+        """Letters realising p (after :meth:`fill`), None if p is not in the group."""
+        p = tuple(p)
+        if not self.contains(p):
+            return None
+        # p = u_m ... u_1 with u_i from the filled tables
+        parts: list[list[int]] = []
+        for i, b in enumerate(self.base):
+            e = self.words[i].get(p[b])
+            if e is None:
+                return None
+            parts.append(e[2])
+            p = tuple(map(e[1].__getitem__, p))
+        out: list[int] = []
+        for w in reversed(parts):
+            out = _reduced(out, w, invert=False)
+        return out
+
+    def order(self) -> int:
+        out = 1
+        for T in self.trans:
+            out *= len(T)
+        return out
+
+
+def _goal_loop_group(net: _Net, Vc: np.ndarray, C: Sequence[int], limit: int, chain: bool = True,
+                     partial: bool = False):
+    """The group of all loops at the unordered configuration C (a set of
+    vertices of the component Vc), acting on the robots by where they end:
+    slot j = the robot at C[j].  Found exactly: the loops are generated by the
+    Schreier generators of a BFS tree of the unordered configuration graph
+    (configurations = sets of free vertices, C(|Vc|, free) of them), one per
+    non-tree step.  None if that graph has more than ``limit`` configurations.
+    With ``chain=False`` only the generators are collected (``group.pool``).
+    With ``partial=True`` a graph over the limit is searched only up to
+    ``limit`` configurations (a ball around C) and the loops closing inside
+    it are collected: they generate a subgroup of the group of loops."""
+    k = len(C)
+    Vset = set(int(v) for v in Vc)
+    holes0 = tuple(sorted(Vset - set(C)))
+    m = len(holes0)
+    if comb(len(Vc), m) > limit and not partial:
+        return None
+    A = net.A
+    nbrs = {v: A.indices[A.indptr[v]:A.indptr[v + 1]].tolist() for v in Vset}
+    index = {holes0: 0}
+    states = [holes0]
+    parent = [(-1, 0)]  # (state, letter from it)
+    track = [tuple(C)]  # track[X][j]: the vertex of the robot that started at C[j]
+    group = _LoopGroup(k)
+
+    def tree_word(X: int) -> list[int]:
+        out = []
+        while X:
+            X, x = parent[X][0], parent[X][1]
+            out.append(x)
+        out.reverse()
+        return out
+
+    pending = []  # non-tree steps: (X, u, h, Y)
+    with progress("unordered configurations", total=min(limit, comb(len(Vc), m))) as bar:
+        i = 0
+        while i < len(states):
+            H = states[i]
+            tr = track[i]
+            where = None
+            for h in H:
+                for u in nbrs[h]:
+                    if u in H:
+                        continue
+                    Hn = tuple(sorted([x for x in H if x != h] + [u]))
+                    j = index.get(Hn)
+                    if j is None:
+                        if len(states) >= limit:
+                            continue  # partial: the ball is full
+                        if where is None:
+                            where = {v: s for s, v in enumerate(tr)}
+                        t = list(tr)
+                        t[where[u]] = h
+                        index[Hn] = len(states)
+                        states.append(Hn)
+                        parent.append((i, net.letters[u * net.N + h]))
+                        track.append(tuple(t))
+                    elif j < i:  # each step once (the tree step into j is from a smaller i)
+                        if parent[i][0] != j or parent[i][1] != net.letters[h * net.N + u]:
+                            pending.append((i, u, h, j))
+            i += 1
+            bar.advance()
+    pool = []
+    with progress("loops at the goal", total=len(pending)) as bar:
+        for X, u, h, Y in pending:
+            inv_y = {v: s for s, v in enumerate(track[Y])}
+            p = tuple(inv_y[h if v == u else v] for v in track[X])
+            if p != group.id:
+                w = tree_word(X) + [net.letters[u * net.N + h]]
+                w += [-x for x in reversed(tree_word(Y))]
+                pool.append((p, w))
+                if chain and not group.contains(p):
+                    group._insert(p, None, 0)
+                    group._close()
+            bar.advance()
+    pool.sort(key=lambda e: len(e[1]))
+    group.pool = pool
+    return group
+
+
+def _group_word(net: _Net, Vc: np.ndarray, S: Sequence[int], T: Sequence[int], limit: int):
+    """The exact decision: the letters of an ordered motion from S to T, None
+    if there is none, "undecided" if the unordered configuration graph has
+    more than ``limit`` configurations.
+
+    Any unordered motion W0 from S to the set T leaves a permutation of the
+    robots over T; an ordered motion exists iff that permutation is realised
+    by a loop at T (W0 followed by the loop), i.e. lies in the group of loops
+    at T, which :func:`_goal_loop_group` computes exactly.  This is the
+    definition of feasibility, not a theorem, so it holds on every connected
+    graph; the published linear-time tests (Wilson 1974 for 2-connected graphs
+    with one free vertex; Kornhauser-Miller-Papadimitriou 1984; Auletta et al.
+    1999 for trees; J. Yu, "A linear time algorithm for the feasibility of
+    pebble motion on graphs", arXiv:1301.2342) describe the same group without
+    enumerating configurations."""
+    C = sorted(T)
+    group = _goal_loop_group(net, Vc, C, limit)
+    if group is None:
+        return "undecided"
+    W0 = _slide_pairs(net, S, _matching(net, S, T)[0])
+    pos = _run_ordered(net, S, W0)
+    slot = {c: j for j, c in enumerate(C)}
+    robot_at = {p: r for r, p in enumerate(pos)}
+    target = tuple(slot[T[robot_at[c]]] for c in C)
+    if not group.contains(target):
+        return None
+    if not group.fill(group.pool):
+        return "undecided"
+    out = W0 + group.word_of(target)
+    # free reduction across the junction as well
+    red: list[int] = []
+    for x in out:
+        if red and red[-1] == -x:
+            red.pop()
+        else:
+            red.append(x)
+    return red
+
+
+# ---- the constructive decision: 3-cycles (issue 6)
+#
+# The group H of loops at the goal set C (acting on the slots j = "the robot at
+# C[j]") is a subgroup of the product of the symmetric groups of its orbits.  If
+# for an orbit O the 3-cycles of H on O connect O (we find (u v x) for every x
+# of O, fixed u and v), H contains Alt(O): the 3-cycles (u v x) generate it.
+# Then H = {orbit-preserving permutations whose vector of signs on the orbits
+# lies in the GF(2) span of the generators' sign vectors}, which decides
+# membership exactly, and the motion is: parity-fixing generators, then the
+# tokens put in place one by one with the (u v x).  Words stay lazy (nested
+# products, :func:`_expand`) until the end: conjugation chains share subwords.
+
+
+def _pmul(a: tuple, b: tuple) -> tuple:
+    """a then b (as words: the word of a followed by the word of b)."""
+    return tuple(map(b.__getitem__, a))
+
+
+def _pinv(a: Sequence[int]) -> tuple:
+    r = [0] * len(a)
+    for j, x in enumerate(a):
+        r[x] = j
+    return tuple(r)
+
+
+def _cycles_of(p: Sequence[int]) -> list[list[int]]:
+    """The cycles of length >= 2, each listed as j, p[j], p[p[j]], ..."""
+    seen = [False] * len(p)
+    out = []
+    for j in range(len(p)):
+        if not seen[j] and p[j] != j:
+            c = []
+            x = j
+            while not seen[x]:
+                seen[x] = True
+                c.append(x)
+                x = p[x]
+            out.append(c)
+    return out
+
+
+class _Elt:
+    """A loop at the goal set: its slot permutation, lazy word and length."""
+
+    __slots__ = ("perm", "node", "length", "moved")
+
+    def __init__(self, perm: tuple, node, length: int):
+        self.perm, self.node, self.length = perm, node, length
+        self.moved = None
+
+    def movement(self) -> dict[int, int]:
+        if self.moved is None:
+            self.moved = {j: x for j, x in enumerate(self.perm) if x != j}
+        return self.moved
+
+    def inverse(self) -> "_Elt":
+        return _Elt(_pinv(self.perm), _winv(self.node), self.length)
+
+    def then(self, other: "_Elt") -> "_Elt":
+        return _Elt(_pmul(self.perm, other.perm), _wmul(self.node, other.node),
+                    self.length + other.length)
+
+
+def _power(e: _Elt, m: int) -> _Elt:
+    out, sq = None, e
+    while m:  # repeated squaring: the lazy word shares the halves
+        if m & 1:
+            out = sq if out is None else out.then(sq)
+        m >>= 1
+        if m:
+            sq = sq.then(sq)
+    return out
+
+
+def _orbit_labels(k: int, perms: Iterable[Sequence[int]]) -> np.ndarray:
+    """Orbit label of each slot under the group generated by ``perms``."""
+    rows, cols = [np.arange(k)], [np.arange(k)]
+    for p in perms:
+        p = np.asarray(p)
+        moved = np.flatnonzero(p != np.arange(k))
+        rows.append(moved)
+        cols.append(p[moved])
+    r, c = np.concatenate(rows), np.concatenate(cols)
+    M = sp.csr_matrix((np.ones(len(r)), (r, c)), shape=(k, k))
+    return connected_components(M, directed=False)[1]
+
+
+def _sign_vector(p: Sequence[int], label: np.ndarray, bit: dict[int, int]) -> int:
+    """Bit i set iff p is odd on orbit i."""
+    out = 0
+    for c in _cycles_of(p):
+        if len(c) % 2 == 0:
+            out ^= 1 << bit[int(label[c[0]])]
+    return out
+
+
+def _three_cycles(elements: Sequence[_Elt], pairs: int = 250,
+                  max_power: int = 12) -> list[tuple[int, int, int, _Elt]]:
+    """3-cycles (a, b, c, element: a -> b -> c -> a) in the group generated by
+    ``elements``: the elements that are 3-cycles; powers g^m where g has one
+    3-cycle and m (prime to 3) is the lcm of its other cycle lengths; products
+    of two transpositions and commutators [a, b] = a^-1 b^-1 a b of elements
+    whose supports meet in exactly one point (always a 3-cycle), among the
+    ``pairs`` shortest elements."""
+    best: dict[tuple, tuple[int, int, int, _Elt]] = {}
+
+    def add(e: _Elt) -> None:
+        cyc = _cycles_of(e.perm)
+        if len(cyc) != 1 or len(cyc[0]) != 3:
+            return
+        a, b, c = cyc[0]
+        i = min(range(3), key=lambda t: cyc[0][t])
+        key = tuple(cyc[0][i:] + cyc[0][:i])
+        if key not in best or best[key][3].length > e.length:
+            best[key] = (a, b, c, e)
+
+    for e in elements:
+        add(e)
+    short = sorted(elements, key=lambda e: e.length)[:pairs]
+    small = [e for e in _small_supports(short) if len(e.movement()) <= 12]
+    for e in small:
+        add(e)
+    short += small
+    for e in short:
+        cyc = _cycles_of(e.perm)
+        lens = [len(c) for c in cyc]
+        if lens.count(3) == 1 and len(lens) > 1:
+            m = 1
+            for L in lens:
+                if L != 3:
+                    m = m * L // gcd(m, L)
+            if m % 3 and m <= max_power:
+                add(_power(e, m))
+    masks = [sum(1 << j for j in e.movement()) for e in short]
+    trans = [len(e.movement()) == 2 for e in short]
+    for i in range(len(short)):
+        for j in range(i + 1, len(short)):
+            if (masks[i] & masks[j]).bit_count() == 1:
+                a, b = short[i], short[j]
+                if trans[i] and trans[j]:
+                    add(a.then(b))
+                else:
+                    add(a.inverse().then(b.inverse()).then(a).then(b))
+    return list(best.values())
+
+
+def _small_supports(elements: Sequence[_Elt], rounds: int = 4, width: int = 40) -> list[_Elt]:
+    """Elements of small support: commutators of elements whose supports
+    overlap move only points near the overlap's boundary (two rotations of
+    cycles sharing a long path commute along it), so a few rounds of
+    commutators, keeping the ``width`` smallest supports, reach supports
+    where :func:`_three_cycles` finds 3-cycles (theta graphs with long paths,
+    where every generator is a long cycle)."""
+    def key(e: _Elt):
+        return (len(e.movement()), e.length)
+
+    pool = sorted(elements, key=key)[:width]
+    seen = {e.perm for e in pool}
+    found: list[_Elt] = []
+    for _ in range(rounds):
+        masks = [sum(1 << j for j in e.movement()) for e in pool]
+        new = []
+        for i in range(len(pool)):
+            for j in range(i + 1, len(pool)):
+                both = masks[i] & masks[j]
+                if not both or masks[i] == both or masks[j] == both:
+                    continue
+                a, b = pool[i], pool[j]
+                c = a.inverse().then(b.inverse()).then(a).then(b)
+                n = len(c.movement())
+                if 0 < n < max(len(a.movement()), len(b.movement())) and c.perm not in seen:
+                    seen.add(c.perm)
+                    new.append(c)
+        if not new:
+            break
+        found += new
+        pool = sorted(pool + new, key=key)[:width]
+    return found
+
+
+def _conjugate(g: _Elt, c: _Elt) -> _Elt:
+    """c^-1 g c: renames each point p of g's cycles to c(p)."""
+    return _Elt(_pmul(_pmul(_pinv(c.perm), g.perm), c.perm),
+                _wmul(_wmul(_winv(c.node), g.node), c.node), g.length + 2 * c.length)
+
+
+def _base_three_cycles(orbit: Sequence[int], cycles3, conjugators: Sequence[_Elt],
+                       seeds: int = 12, need: Iterable[int] | None = None):
+    """(u, v, g) with g[x] an element realising the 3-cycle (u v x) for every x
+    of ``orbit`` other than u, v; or None.  Found by a shortest-word search over
+    the third point: conjugating (u v x) by an element c that maps {u, v} to
+    itself gives (u v c(x)) (or its inverse, if c swaps u and v).  With ``need``,
+    only the points of ``need`` (the support of what must be built) must
+    be reached: the (u v x) for them generate the alternating group there."""
+    import heapq
+    O = set(orbit)
+    need = O if need is None else set(need)
+    mine = sorted((t for t in cycles3 if t[0] in O), key=lambda t: t[3].length)
+    tried = set()
+    found = None
+    for a, b, c, t in mine:
+        if len(tried) >= seeds:
+            break
+        if (a, b) in tried:
+            continue
+        tried.add((a, b))
+        u, v = a, b
+        best: dict[int, _Elt] = {}
+        heap: list = []
+        for x, y, z, s in mine:  # every known 3-cycle through u and v seeds the search
+            pts = (x, y, z)
+            if u in pts and v in pts:
+                i = pts.index(u)
+                rot = pts[i:] + pts[:i]
+                w = rot[2] if rot[1] == v else rot[1]
+                e = s if rot[1] == v else s.inverse()
+                if w not in best or best[w].length > e.length:
+                    best[w] = e
+                    heapq.heappush(heap, (e.length, w))
+        by_point: dict[int, list[_Elt]] = {}
+        for cj in conjugators:
+            mv = cj.movement()
+            if {mv.get(u, u), mv.get(v, v)} != {u, v}:
+                continue
+            for x in mv:
+                if x in O and x != u and x != v:
+                    by_point.setdefault(x, []).append(cj)
+        done = set()
+        while heap:
+            L, x = heapq.heappop(heap)
+            if x in done:
+                continue
+            done.add(x)
+            gx = best[x]
+            for cj in by_point.get(x, ()):
+                y = cj.perm[x]
+                if y in done:
+                    continue
+                nl = L + 2 * cj.length
+                if y in best and best[y].length <= nl:
+                    continue
+                e = _conjugate(gx, cj)
+                if cj.perm[u] != u:
+                    e = e.inverse()  # c swapped u and v
+                best[y] = e
+                heapq.heappush(heap, (nl, y))
+        if need <= done | {u, v}:
+            cost = sum(best[x].length for x in need if x not in (u, v))
+            if found is None or cost < found[0]:
+                found = (cost, u, v, best)
+    if found is not None:  # the base with the shortest words for what must move
+        return found[1:]
+    if mine:
+        return _base_by_states(O, mine, conjugators, need=need)
+    return None
+
+
+def _base_by_states(O: set[int], mine, conjugators: Sequence[_Elt], budget: int = 3 * 10 ** 6,
+                    need: set[int] | None = None):
+    """Like :func:`_base_three_cycles` when no conjugators fixing {u, v}
+    spread (u v x) over the orbit (every generator a long cycle through u and
+    v, as on theta graphs): a shortest-word search over all 3-cycles (states
+    up to rotation), conjugation by any element moving the state.  At most
+    ``budget`` conjugations are tried."""
+    import heapq
+    u, v = mine[0][0], mine[0][1]
+    need = (O if need is None else need) - {u, v}
+
+    def canon(a: int, b: int, c: int) -> tuple[int, int, int]:
+        if a < b and a < c:
+            return a, b, c
+        if b < c:
+            return b, c, a
+        return c, a, b
+
+    best: dict[tuple, _Elt] = {}
+    heap: list = []
+    for a, b, c, t in mine:
+        key = canon(a, b, c)
+        if key not in best or best[key].length > t.length:
+            best[key] = t
+            heapq.heappush(heap, (t.length, key))
+    # few conjugators suffice to reach every state (they generate the group),
+    # and each state tries all that move its points: the 300 shortest and, for
+    # every point, the 4 shortest moving it
+    few, per_point = [], dict.fromkeys(O, 0)
+    for cj in sorted(conjugators, key=lambda e: e.length):
+        mv = [x for x in cj.movement() if x in O]
+        if len(few) < 300 or any(per_point[x] < 4 for x in mv):
+            few.append(cj)
+            for x in mv:
+                per_point[x] += 1
+    by_point: dict[int, list[_Elt]] = {}
+    for cj in few:
+        for x in cj.movement():
+            if x in O:
+                by_point.setdefault(x, []).append(cj)
+    g: dict[int, _Elt] = {}
+    done = set()
+    work = 0
+    while heap and not need <= g.keys() and work < budget:
+        L, key = heapq.heappop(heap)
+        if key in done:
+            continue
+        done.add(key)
+        e = best[key]
+        if u in key and v in key:
+            i = key.index(u)
+            rot = key[i:] + key[:i]
+            x = rot[2] if rot[1] == v else rot[1]
+            if x not in g:
+                g[x] = e if rot[1] == v else e.inverse()
+        seen_c = set()
+        for p in key:
+            for cj in by_point.get(p, ()):
+                if id(cj) in seen_c:
+                    continue
+                seen_c.add(id(cj))
+                work += 1
+                P_ = cj.perm
+                nk = canon(P_[key[0]], P_[key[1]], P_[key[2]])
+                nl = L + 2 * cj.length
+                if nk in done or (nk in best and best[nk].length <= nl):
+                    continue
+                best[nk] = _conjugate(e, cj)
+                heapq.heappush(heap, (nl, nk))
+    if need <= g.keys():
+        return u, v, g
+    return None
+
+
+def _place_tokens(dest: list[int], orbit: Sequence[int], u: int, v: int,
+                  g: dict[int, _Elt]) -> list[_Elt]:
+    """Elements, to be applied in order, that move every token of ``orbit`` to
+    its destination (the token at slot s must go to ``dest[s]``; ``dest`` is
+    updated), given g[x] = (u v x): the token for p is taken to u by g[y]
+    (y -> u) and from u to p by g[p]^-1 (u -> p); finished slots are never
+    touched.  u and v come out right by parity (the permutation is even)."""
+    at = {dest[s]: s for s in orbit}  # destination -> slot of the token now
+    out: list[_Elt] = []
+
+    def apply(e: _Elt) -> None:
+        moved = e.movement()
+        old = {s: dest[s] for s in moved}
+        for s, t in moved.items():
+            dest[t] = old[s]
+        for s in moved:
+            at[dest[s]] = s
+        out.append(e)
+
+    for p in orbit:
+        if p in (u, v):
+            continue
+        y = at[p]
+        if y == p:
+            continue
+        if y == u:
+            apply(g[p].inverse())
+        elif y == v:
+            apply(g[p])
+        else:
+            apply(g[y])
+            apply(g[p].inverse())
+    return out
+
+
+def _construct(k: int, elements: Sequence[_Elt], target: tuple, label: np.ndarray):
+    """Elements of the group generated by ``elements`` whose product is
+    ``target``, or a reason: "orbit" (target moves a slot out of its orbit),
+    "parity" (its sign vector is not in the span), "cover" (no base of
+    3-cycles found for some orbit: the group may be an exceptional one)."""
+    if any(label[j] != label[x] for j, x in enumerate(target)):
+        return "orbit"
+    roots = sorted(set(int(x) for x in label))
+    bit = {r: i for i, r in enumerate(roots)}
+    # (a) parity: a GF(2) combination of the generators, shortest first
+    want = _sign_vector(target, label, bit)
+    chosen: list[_Elt] = []
+    if want:
+        basis: dict[int, tuple[int, int]] = {}  # leading bit -> (vector, mask of elements)
+        order = sorted(range(len(elements)), key=lambda i: elements[i].length)
+
+        def reduce(vec: int, mask: int) -> tuple[int, int]:
+            while vec:
+                h = vec.bit_length() - 1
+                if h not in basis:
+                    break
+                vec ^= basis[h][0]
+                mask ^= basis[h][1]
+            return vec, mask
+
+        found = None
+        for i in order:
+            vec, mask = reduce(_sign_vector(elements[i].perm, label, bit), 1 << i)
+            if vec:
+                basis[vec.bit_length() - 1] = (vec, mask)
+                rest, rmask = reduce(want, 0)
+                if not rest:
+                    found = rmask
+                    break
+        if found is None:
+            return "parity"
+        chosen = [elements[i] for i in range(len(elements)) if found >> i & 1]
+    P = tuple(range(k))
+    for e in chosen:
+        P = _pmul(P, e.perm)
+    R = _pmul(_pinv(P), target)  # left after the parity elements: even on every orbit
+    dest = list(R)
+    plan = list(chosen)
+    moved_orbits = sorted({int(label[j]) for j in range(k) if R[j] != j})
+    if not moved_orbits:
+        return plan
+    by_length = sorted(elements, key=lambda e: e.length)
+    touches = [{int(label[j]) for j in e.movement()} for e in by_length]
+    for r in moved_orbits:
+        orbit = [j for j in range(k) if label[j] == r]
+        base = _orbit_base(k, orbit, r, by_length, touches, [j for j in orbit if R[j] != j])
+        if base is None:
+            return "cover"
+        u, v, g = base
+        plan += _place_tokens(dest, orbit, u, v, g)
+    assert all(dest[j] == j for j in range(k))
+    return plan
+
+
+def _orbit_base(k: int, orbit: list[int], r: int, by_length: Sequence[_Elt], touches, need):
+    """:func:`_base_three_cycles` for one orbit (label r), from the elements
+    (sorted by length) that move it."""
+    # the shortest elements moving this orbit (others cannot help here), for
+    # every point of it the few shortest that move it, and every element that
+    # joins two classes of what was chosen (so that they stay transitive)
+    mine, per_point = [], dict.fromkeys(orbit, 0)
+    cls = {j: j for j in orbit}
+
+    def find(x: int) -> int:
+        while cls[x] != x:
+            cls[x] = cls[cls[x]]
+            x = cls[x]
+        return x
+
+    for e, t in zip(by_length, touches):
+        if r in t:
+            mv = e.movement()
+            joins = False
+            for j, x in mv.items():
+                if j in cls:
+                    a, b = find(j), find(x)
+                    if a != b:
+                        cls[a] = b
+                        joins = True
+            if joins or len(mine) < 1000 or any(per_point.get(j, 8) < 8 for j in mv):
+                mine.append(e)
+                for j in mv:
+                    if j in per_point:
+                        per_point[j] += 1
+    cycles3 = _three_cycles(mine)
+    conj = sorted(mine + [t[3] for t in cycles3], key=lambda e: e.length)
+    conj += [e.inverse() for e in conj]
+    return _base_three_cycles(orbit, cycles3, conj, need=need)
+
+
+def _construct_exceptional(k: int, elements: Sequence[_Elt], target: tuple, label: np.ndarray,
+                           run, max_points: int = 60):
+    """:func:`_construct` when some orbits have no base of 3-cycles (groups
+    such as a rotation group of a long cycle with one free vertex, or
+    Wilson's PGL(2, 5)).  The group acts on those orbits E and, through the
+    signs, on the others: on |E| + 2 (number of other orbits) points, where
+    Schreier-Sims decides membership and Minkwitz' method gives a word h
+    with the right action on E and the right signs; the rest, even on every
+    other orbit and trivial on E, is built from their 3-cycles.  ``run``
+    gives the slot permutation of a list of letters.  Returns the plan,
+    "group" (not in the group generated by ``elements``) or "cover"."""
+    if any(label[j] != label[x] for j, x in enumerate(target)):
+        return "orbit"
+    by_length = sorted(elements, key=lambda e: e.length)
+    touches = [{int(label[j]) for j in e.movement()} for e in by_length]
+    orbits: dict[int, list[int]] = {}
+    for j in range(k):
+        orbits.setdefault(int(label[j]), []).append(j)
+    bases, E = {}, []
+    for r, orbit in orbits.items():
+        if len(orbit) >= 3:
+            b = _orbit_base(k, orbit, r, by_length, touches, orbit)
+            if b is None:
+                E += orbit
+            else:
+                bases[r] = b
+    others = [r for r, orbit in orbits.items() if len(orbit) >= 2 and r in bases or len(orbit) == 2]
+    deg = len(E) + 2 * len(others)
+    if not E or len(E) > max_points:
+        return "cover"
+    at = {j: i for i, j in enumerate(E)}
+    pair = {r: len(E) + 2 * i for i, r in enumerate(others)}
+    bit = {r: r for r in orbits}
+
+    def image(p: Sequence[int]) -> tuple:
+        out = [0] * deg
+        for j, i in at.items():
+            out[i] = at[p[j]]
+        odd = _sign_vector(p, label, bit)
+        for r, i in pair.items():
+            out[i], out[i + 1] = (i + 1, i) if odd >> r & 1 else (i, i + 1)
+        return tuple(out)
+
+    group = _LoopGroup(deg)
+    pool: dict[tuple, _Elt] = {}
+    for e in by_length:
+        img = image(e.perm)
+        if img != group.id and img not in pool:
+            pool[img] = e
+            if not group.contains(img):
+                group.add(img, None)
+    goal = image(target)
+    if not group.contains(goal):
+        return "group"
+    if not group.fill([(img, _expand(e.node)) for img, e in pool.items()]):
+        return "cover"
+    w = group.word_of(goal)
+    if w is None:
+        return "cover"
+    h = _Elt(run(w), ("L", w), len(w))
+    R = _pmul(_pinv(h.perm), target)
+    dest = list(R)
+    plan = [h]
+    for r, (u, v, g) in bases.items():
+        orbit = orbits[r]
+        if any(R[j] != j for j in orbit):
+            plan += _place_tokens(dest, orbit, u, v, g)
+    if any(dest[j] != j for j in range(k)):
+        return "cover"
+    return plan
+
+
+# ---- local loops: Q * L * Q^-1 with L found in a small region
+
+
+def _short_cycles(net: _Net, Vc: Sequence[int], max_len: int = 6) -> list[list[int]]:
+    """Short cycles of the simple graph (vertices in cyclic order), one per
+    vertex set: for each edge (a, b) a shortest path from a to b avoiding it,
+    if the cycle has at most ``max_len`` vertices."""
+    A = net.A
+    out, seen = [], set()
+    for a in Vc:
+        a = int(a)
+        for b in A.indices[A.indptr[a]:A.indptr[a + 1]].tolist():
+            if b < a:
+                continue
+            par = {a: -1}
+            front = [a]
+            depth = 0
+            while front and b not in par and depth < max_len - 1:
+                nxt = []
+                for x in front:
+                    for y in A.indices[A.indptr[x]:A.indptr[x + 1]].tolist():
+                        if y not in par and not (x == a and y == b):
+                            par[y] = x
+                            nxt.append(y)
+                front = nxt
+                depth += 1
+            if b not in par:
+                continue
+            cyc = [b]
+            while cyc[-1] != a:
+                cyc.append(par[cyc[-1]])
+            key = frozenset(cyc)
+            if len(cyc) >= 3 and key not in seen:
+                seen.add(key)
+                out.append(cyc)
+    return out
+
+
+def _gather(net: _Net, C: Sequence[int], Cset: set[int], holes: Sequence[int],
+            D: Sequence[int], avoid: int | None = None) -> list[int] | None:
+    """An unordered motion from C making the vertices D free: the robots on D
+    go to the nearest other free vertices (minimum-cost matching), through
+    G - ``avoid`` if given (so that the robot there stays).  None if there is
+    no room."""
+    evict = [d for d in D if d in Cset]
+    if not evict:
+        return []
+    Dset = set(D)
+    spare = [h for h in holes if h not in Dset and h != avoid]
+    if len(spare) < len(evict):
+        return None
+    if avoid is None:
+        dist = dijkstra(net.A, directed=True, indices=list(D), unweighted=True, min_only=True)
+        spare.sort(key=lambda h: dist[h])
+        goal = sorted((Cset - set(evict)) | set(spare[:len(evict)]))
+        return _slide_pairs(net, C, _matching(net, C, goal)[0])
+    alive = np.ones(net.N, dtype=bool)
+    alive[avoid] = False
+    Ar = mask_adjacency(net.A, alive, net.rows)
+    lab = connected_components(Ar, directed=False)[1]
+    chosen: list[int] = []
+    for d in evict:  # the nearest unused free vertex in d's component of G - avoid
+        dist = dijkstra(Ar, directed=True, indices=d, unweighted=True)
+        best = min((h for h in spare if h not in chosen and np.isfinite(dist[h])),
+                   key=lambda h: dist[h], default=None)
+        if best is None:
+            return None
+        chosen.append(best)
+    src = sorted(Cset - {avoid})
+    goal = sorted((Cset - set(evict) - {avoid}) | set(chosen))
+    return _slide_pairs(net, src, _matching(net, src, goal, Ar, lab)[0], Ar)
+
+
+def _region_loops(net: _Net, C: Sequence[int], slot: dict[int, int], Q: list[int],
+                  region: Sequence[int], max_states: int = 3000, keep: int = 4) -> list[_Elt]:
+    """Loops Q * L * Q^-1 at C, where L is a loop of the robots standing in
+    ``region`` after Q, moving only inside the region (a BFS of their ordered
+    arrangements, at most ``max_states``); 3-cycles and transpositions first."""
+    pos = _run_ordered(net, C, Q)
+    Rset = set(int(x) for x in region)
+    inside = [j for j, p in enumerate(pos) if p in Rset]
+    if not inside or len(inside) == len(Rset):
+        return []
+    A = net.A
+    radj = {v: [w for w in A.indices[A.indptr[v]:A.indptr[v + 1]].tolist() if w in Rset] for v in Rset}
+    start = tuple(pos[j] for j in inside)
+    home = frozenset(start)
+    where = {p: i for i, p in enumerate(start)}
+    # 3-cycles and transpositions: the first ``keep``, and any that joins two
+    # classes of the robots so far (so that the kept ones connect the region);
+    # the search ends when they connect all the region's robots
+    cls = list(range(len(start)))
+    classes = len(start)
+
+    def find(x: int) -> int:
+        while cls[x] != x:
+            cls[x] = cls[cls[x]]
+            x = cls[x]
+        return x
+
+    good: list[tuple] = []
+    others: list[tuple] = []
+
+    def consider(t: tuple) -> None:
+        nonlocal classes
+        ctype = sorted(len(c) for c in _cycles_of([where[p] for p in t]))
+        if ctype in ([2], [3]):
+            joins = False
+            for i, p in enumerate(t):
+                a, b = find(i), find(where[p])
+                if a != b:
+                    cls[a] = b
+                    classes -= 1
+                    joins = True
+            if joins or len(good) < keep:
+                good.append(t)
+        elif len(others) < max(1, keep - len(good)):
+            others.append(t)
+
+    par = {start: None}
+    queue = deque([start])
+    while queue and len(par) < max_states and not (classes == 1 and len(good) >= keep):
+        s = queue.popleft()
+        occ = set(s)
+        for i, x in enumerate(s):
+            for y in radj[x]:
+                if y in occ:
+                    continue
+                t = s[:i] + (y,) + s[i + 1:]
+                if t in par:
+                    continue
+                par[t] = s
+                queue.append(t)
+                if frozenset(t) == home:
+                    consider(t)
+    Qinv = [-x for x in reversed(Q)]
+    out = []
+    for t in good + others:
+        states = [t]
+        while par[states[-1]] is not None:
+            states.append(par[states[-1]])
+        states.reverse()
+        L = []
+        for a, b in zip(states, states[1:]):
+            i = next(i for i in range(len(a)) if a[i] != b[i])
+            L += net.path_letters([a[i], b[i]])
+        word = _reduced(Q + L, Qinv, invert=False)
+        end = _run_ordered(net, C, word)
+        out.append(_Elt(tuple(slot[p] for p in end), ("L", word), len(word)))
+    return out
+
+
+def _local_loops(net: _Net, Vc: np.ndarray, C: Sequence[int], max_cycle: int = 6) -> list[_Elt]:
+    """Loops at C built near every short cycle and every essential vertex:
+    gather j free vertices there (Q, an unordered plan), move the robots of the
+    region (L), undo Q.  On a cycle of length L with j = L - 3 free vertices the
+    robots rotate by a 3-cycle, with j = L - 2 by a transposition; at a vertex of
+    degree >= 3 with two free vertices two neighbours swap.  Cheap (one small
+    BFS per region) and local, so their words are short; they generate a
+    subgroup of the group of loops, often all of it."""
+    k = len(C)
+    Cset = set(C)
+    holes = [int(v) for v in Vc if int(v) not in Cset]
+    m = len(holes)
+    slot = {c: j for j, c in enumerate(C)}
+    regions: list[tuple] = []  # (region, vertices to free[, vertex to go around])
+    for Z in _short_cycles(net, Vc, max_cycle):
+        L = len(Z)
+        for j in sorted({min(m, max(1, L - 3)), L - 2}):
+            if 1 <= j <= m and j < L:
+                regions.append((Z, Z[:j]))
+    A = net.A
+    deg = np.diff(A.indptr)
+    if m >= 2:
+        for v in Vc:
+            v = int(v)
+            if deg[v] < 3:
+                continue
+            nb = A.indices[A.indptr[v]:A.indptr[v + 1]].tolist()[:12]
+            ball = [v] + nb[:4]
+            for w in nb[:4]:
+                ball += [x for x in A.indices[A.indptr[w]:A.indptr[w + 1]].tolist() if x not in ball]
+            ball = ball[:8]
+            # the free vertices come in from each side in turn: different
+            # robots are pushed next to v (what makes the orbits of trees);
+            # with v itself occupied its robot takes part
+            for i, w in enumerate(nb):
+                regions.append(([v] + nb, [v, w]))
+                regions.append(([v] + nb, [w, nb[i - 1]], v))
+            regions.append((ball, [v, nb[0]]))
+            if m >= 3:
+                regions.append((ball, [v, nb[0], nb[1]]))
+    out: list[_Elt] = []
+    seen = set()
+    with progress("local loops", total=len(regions)) as bar:
+        for region, D, *avoid in regions:
+            Q = _gather(net, C, Cset, holes, D, *avoid)
+            if Q is not None:
+                for e in _region_loops(net, C, slot, Q, region):
+                    if e.perm not in seen and e.movement():
+                        seen.add(e.perm)
+                        out.append(e)
+            bar.advance()
+    return out
+
+
+def _rotation_on_cycle(net: _Net, cyc: Sequence[int], occ: set[int]) -> list[int]:
+    """Letters moving each robot on the cycle ``cyc`` (vertices in cyclic
+    order, at least one free) forward to the place of the next robot: the
+    robots rotate by one place in their cyclic order.  Each robot steps
+    towards its target whenever the vertex ahead is free; the robot behind a
+    free vertex can always step, so this ends."""
+    L = len(cyc)
+    places = [i for i, v in enumerate(cyc) if v in occ]
+    n = len(places)
+    if n < 2 or n == L:
+        return []
+    cur = list(places)  # lifted positions
+    goal = [places[(i + 1) % n] + (L if i == n - 1 else 0) for i in range(n)]
+    taken = set(places)
+    word: list[int] = []
+    while cur != goal:
+        moved = False
+        for i in range(n):
+            while cur[i] < goal[i] and (cur[i] + 1) % L not in taken:
+                word += net.path_letters([cyc[cur[i] % L], cyc[(cur[i] + 1) % L]])
+                taken.discard(cur[i] % L)
+                cur[i] += 1
+                taken.add(cur[i] % L)
+                moved = True
+        if not moved:
+            raise AssertionError("rotation on a cycle stuck")
+    return word
+
+
+def _fundamental_cycles(net: _Net, Vc: np.ndarray) -> list[list[int]]:
+    """The fundamental cycles of a BFS spanning tree of the component (one per
+    edge off the tree: tree path + edge, short since BFS paths are shortest),
+    vertices in cyclic order."""
+    A = net.A
+    root = int(Vc[0])
+    order, pred = breadth_first_order(A, root, directed=False, return_predecessors=True)
+    depth = np.zeros(net.N, dtype=np.int64)
+    for v in order[1:]:
+        depth[v] = depth[pred[v]] + 1
+    out = []
+    for a in order:
+        a = int(a)
+        for b in A.indices[A.indptr[a]:A.indptr[a + 1]].tolist():
+            if b <= a or pred[a] == b or pred[b] == a:
+                continue
+            x, y, left, right = a, b, [a], [b]
+            while x != y:
+                if depth[x] >= depth[y]:
+                    x = int(pred[x])
+                    left.append(x)
+                else:
+                    y = int(pred[y])
+                    right.append(y)
+            out.append(left + right[-2::-1])
+    out.sort(key=len)
+    return out
+
+
+def _cycle_rotations(net: _Net, Vc: np.ndarray, C: Sequence[int], max_cycles: int = 5000) -> list[_Elt]:
+    """Loops at C rotating the robots of a cycle (the fundamental cycles of a
+    BFS tree, any length) by one place, one free vertex gathered onto it
+    first: long cycles of robots, the conjugators that carry 3-cycles along
+    long paths (theta graphs) when the configurations are too many to
+    enumerate."""
+    Cset = set(C)
+    holes = [int(v) for v in Vc if int(v) not in Cset]
+    slot = {c: j for j, c in enumerate(C)}
+    out = []
+    for cyc in _fundamental_cycles(net, Vc)[:max_cycles]:
+        Q = _gather(net, C, Cset, holes, cyc[:1])
+        if Q is None:
+            continue
+        pos = _run_ordered(net, C, Q)
+        L = _rotation_on_cycle(net, cyc, set(pos))
+        if not L:
+            continue
+        word = _reduced(Q + L, [-x for x in reversed(Q)], invert=False)
+        end = _run_ordered(net, C, word)
+        out.append(_Elt(tuple(slot[p] for p in end), ("L", word), len(word)))
+    return out
+
+
+class _ExactLoops:
+    """All generators of the loops at C (the Schreier generators of a BFS tree
+    of the configuration graph, as :func:`_goal_loop_group`) in arrays: the
+    robots' places per configuration as an int32 matrix and the generators'
+    permutations computed in batches.  About 20x faster and smaller than the
+    tuples of :func:`_goal_loop_group`, so the exact orbits and parity span
+    reach ~10^5-10^6 configurations (10 x 10 grid with 3 free vertices)."""
+
+    def __init__(self, net: _Net, Vc: np.ndarray, C: Sequence[int]):
+        self.net = net
+        self.k = k = len(C)
+        Vset = set(int(v) for v in Vc)
+        holes0 = tuple(sorted(Vset - set(C)))
+        A = net.A
+        nbrs = {v: A.indices[A.indptr[v]:A.indptr[v + 1]].tolist() for v in Vset}
+        index = {holes0: 0}
+        states = [holes0]
+        parent, mover = [-1], [(-1, -1)]  # mover: the robot goes from u to h
+        px, pu, ph, py = [], [], [], []
+        with progress("unordered configurations", total=comb(len(Vc), len(holes0))) as bar:
+            i = 0
+            while i < len(states):
+                H = states[i]
+                for h in H:
+                    for u in nbrs[h]:
+                        if u in H:
+                            continue
+                        Hn = tuple(sorted([x for x in H if x != h] + [u]))
+                        j = index.get(Hn)
+                        if j is None:
+                            index[Hn] = len(states)
+                            states.append(Hn)
+                            parent.append(i)
+                            mover.append((u, h))
+                        elif j < i and not (parent[i] == j and mover[i] == (h, u)):
+                            px.append(i)
+                            pu.append(u)
+                            ph.append(h)
+                            py.append(j)
+                i += 1
+                bar.advance()
+        nS = len(states)
+        pos = np.empty((nS, k), dtype=np.int32)
+        inv = np.full((nS, net.N), -1, dtype=np.int32)
+        pos[0] = C
+        inv[0, list(C)] = np.arange(k)
+        for X in range(1, nS):
+            p = parent[X]
+            u, h = mover[X]
+            pos[X] = pos[p]
+            inv[X] = inv[p]
+            r = inv[p, u]
+            pos[X, r] = h
+            inv[X, u] = -1
+            inv[X, h] = r
+        self.pos, self.inv, self.parent, self.mover = pos, inv, parent, mover
+        self.px, self.pu = np.asarray(px, dtype=np.int64), np.asarray(pu, dtype=np.int32)
+        self.ph, self.py = np.asarray(ph, dtype=np.int32), np.asarray(py, dtype=np.int64)
+
+    def batches(self, size: int = 20000):
+        """(first index, permutations as rows) over all generators."""
+        for a in range(0, len(self.px), size):
+            b = min(a + size, len(self.px))
+            P = self.pos[self.px[a:b]].copy()
+            hit = P == self.pu[a:b, None]
+            P[hit] = np.broadcast_to(self.ph[a:b, None], P.shape)[hit]
+            yield a, np.take_along_axis(self.inv[self.py[a:b]], P.astype(np.int64), axis=1)
+
+    def element(self, i: int) -> _Elt:
+        def tree_word(X: int) -> list[int]:
+            out = []
+            while X > 0:
+                u, h = self.mover[X]
+                out.append(self.net.letters[u * self.net.N + h])
+                X = self.parent[X]
+            out.reverse()
+            return out
+
+        X, Y = int(self.px[i]), int(self.py[i])
+        u, h = int(self.pu[i]), int(self.ph[i])
+        w = tree_word(X) + [self.net.letters[u * self.net.N + h]]
+        w = _reduced(w, tree_word(Y))
+        perm = next(self._one(i))
+        return _Elt(tuple(int(x) for x in perm), ("L", w), len(w))
+
+    def covering(self, per_point: int = 8, first: int = 1000, chunk: int = 5000) -> list[int]:
+        """Indices of generators with short words: the ``first`` shortest and,
+        for every robot, ``per_point`` of the shortest that move it."""
+        depth = np.zeros(len(self.parent), dtype=np.int64)
+        for X in range(1, len(self.parent)):
+            depth[X] = depth[self.parent[X]] + 1
+        order = np.argsort(depth[self.px] + depth[self.py], kind="stable")
+        count = np.zeros(self.k, dtype=np.int64)
+        out: list[int] = []
+        for a in range(0, len(order), chunk):
+            idx = order[a:a + chunk]
+            P = self.pos[self.px[idx]].copy()
+            hit = P == self.pu[idx, None]
+            P[hit] = np.broadcast_to(self.ph[idx, None], P.shape)[hit]
+            B = np.take_along_axis(self.inv[self.py[idx]], P.astype(np.int64), axis=1)
+            moved = B != np.arange(self.k)
+            take = moved.any(axis=1) & ((moved & (count < per_point)).any(axis=1) | (len(out) < first))
+            out += idx[take].tolist()
+            count += moved[take].sum(axis=0)
+            if (count >= per_point).all() and len(out) >= first:
+                break
+        return out
+
+    def elements(self, which: Sequence[int] | None = None) -> list[_Elt]:
+        """The generators that are not the identity (or those numbered
+        ``which``), with their words."""
+        N, letters = self.net.N, self.net.letters
+        cache: dict[int, list[int]] = {0: []}
+
+        def tree_word(X: int) -> list[int]:
+            path = []
+            while X not in cache:
+                path.append(X)
+                X = self.parent[X]
+            w = cache[X]
+            for Y in reversed(path):  # from the deepest known ancestor down
+                u, h = self.mover[Y]
+                w = w + [letters[u * N + h]]
+                cache[Y] = w
+            return w
+
+        ident = tuple(range(self.k))
+        out = []
+        if which is None:
+            rows = ((a + i, row) for a, B in self.batches() for i, row in enumerate(B.tolist()))
+        else:
+            rows = ((int(j), [int(x) for x in next(self._one(int(j)))]) for j in which)
+        for j, row in rows:
+            p = tuple(row)
+            if p == ident:
+                continue
+            u, h = int(self.pu[j]), int(self.ph[j])
+            w = tree_word(int(self.px[j])) + [letters[u * N + h]]
+            w = _reduced(w, tree_word(int(self.py[j])))
+            out.append(_Elt(p, ("L", w), len(w)))
+        return out
+
+    def _one(self, i: int):
+        P = self.pos[self.px[i]].copy()
+        P[P == self.pu[i]] = self.ph[i]
+        yield self.inv[self.py[i], P]
+
+    def orbit_labels(self) -> np.ndarray:
+        k = self.k
+        rows, cols = [np.arange(k)], [np.arange(k)]
+        for _, B in self.batches():
+            r, c = np.nonzero(B != np.arange(k))
+            rows.append(c)
+            cols.append(B[r, c])
+        r, c = np.concatenate(rows), np.concatenate(cols)
+        M = sp.csr_matrix((np.ones(len(r)), (r, c)), shape=(k, k))
+        return connected_components(M, directed=False)[1]
+
+    def sign_vectors(self, label: np.ndarray, B: np.ndarray) -> np.ndarray:
+        """Row i, column o: whether permutation i is odd on orbit o (the number
+        of its cycles there, by pointer doubling to each cycle's least point)."""
+        k = self.k
+        low = np.broadcast_to(np.arange(k), B.shape).copy()
+        P = B.astype(np.int64)
+        for _ in range(max(1, int(k).bit_length())):
+            low = np.minimum(low, np.take_along_axis(low, P, axis=1))
+            P = np.take_along_axis(P, P, axis=1)
+        heads = (low == np.arange(k)).astype(np.int64)
+        norb = int(label.max()) + 1
+        onehot = np.zeros((k, norb), dtype=np.int64)
+        onehot[np.arange(k), label] = 1
+        cycles = heads @ onehot
+        return ((onehot.sum(axis=0) - cycles) % 2).astype(bool)
+
+
+def _tagged_orbits(net: _Net, Vc: np.ndarray, C: Sequence[int], max_cells: int = 10 ** 7):
+    """The exact orbits of the group of loops at C without enumerating
+    configurations, or None if the component is too big (N^2 > max_cells).
+
+    Follow one robot (the others are indistinguishable for where it can go):
+    while it stands at p the free vertices move freely inside each component
+    of G - p (the unordered configurations of a connected graph are
+    connected), so a state is p and the number of free vertices in each
+    component of G - p.  It steps to a neighbour q when q's component K has
+    a free vertex; then p is free, the free vertices outside K are in the
+    component of G - q that holds p, and the other c - 1 of K may be placed
+    anywhere in K - q beforehand: in any of its parts (components of G - q
+    inside K, or the part joined to p), within their sizes.  Robot j can be
+    taken to slot j' by a loop iff the state (C[j'], holes of C) is reached
+    from (C[j], holes of C).  Moves are reversible, so the states fall into
+    classes and the orbits are read off them.
+
+    >>> from braidlang.families import star      # vertices 1, v, 2, 3
+    >>> net = _net(star(3))
+    >>> _tagged_orbits(net, np.arange(4), [0, 2]).tolist()     # v and 3 free
+    [0, 0]
+    >>> _tagged_orbits(net, np.arange(4), [0, 2, 3]).tolist()  # only v free
+    [0, 1, 2]
+    """
+    N = net.N
+    Vc = [int(v) for v in Vc]
+    if len(Vc) ** 2 > max_cells:
+        return None
+    Vset = set(Vc)
+    holes0 = sorted(Vset - set(C))
+    m = len(holes0)
+    A = net.A
+    nbrs = {v: A.indices[A.indptr[v]:A.indptr[v + 1]].tolist() for v in Vc}
+    comp: dict[int, np.ndarray] = {}
+    for p in Vc:
+        alive = np.zeros(N, dtype=bool)
+        alive[Vc] = True
+        alive[p] = False
+        lab = connected_components(mask_adjacency(A, alive, net.rows), directed=False)[1].astype(np.int64)
+        lab[~alive] = -1
+        comp[p] = lab
+    idx = np.arange(N)
+    parts: dict[tuple[int, int], tuple[list[int], list[int]]] = {}
+
+    def parts_of(p: int, q: int):
+        key = (p, q)
+        if key not in parts:
+            inside = (comp[p] == comp[p][q]) & (idx != q)
+            vals, sizes = np.unique(comp[q][inside], return_counts=True)
+            parts[key] = (vals.tolist(), sizes.tolist())
+        return parts[key]
+
+    def state(p: int, holes: Iterable[int]):
+        cnt: dict[int, int] = {}
+        for h in holes:
+            c = int(comp[p][h])
+            cnt[c] = cnt.get(c, 0) + 1
+        return p, tuple(sorted(cnt.items()))
+
+    def spread(n: int, vals: list[int], sizes: list[int], i: int = 0):
+        """All ways to put n free vertices into the parts vals[i:]."""
+        if n == 0:
+            yield ()
+            return
+        for j in range(i, len(vals)):
+            for rest in spread(n - 1, vals, sizes, j):
+                yield ((vals[j],) + rest)
+
+    cls: dict = {}
+    starts = [state(c, holes0) for c in C]
+    for s0 in starts:
+        if s0 in cls:
+            continue
+        cls[s0] = s0
+        stack = [s0]
+        while stack:
+            p, d = stack.pop()
+            dd = dict(d)
+            for q in nbrs[p]:
+                K = int(comp[p][q])
+                c = dd.get(K, 0)
+                if c == 0:
+                    continue
+                P = int(comp[q][p])
+                vals, sizes = parts_of(p, q)
+                cap = dict(zip(vals, sizes))
+                base = m - c + 1
+                for put in spread(c - 1, vals, sizes):
+                    new: dict[int, int] = {P: base}
+                    ok = True
+                    for x in put:
+                        new[x] = new.get(x, 0) + 1
+                        if new[x] - (base if x == P else 0) > cap[x]:
+                            ok = False
+                            break
+                    if not ok:
+                        continue
+                    t = (q, tuple(sorted(new.items())))
+                    if t not in cls:
+                        cls[t] = s0
+                        stack.append(t)
+    return np.array([starts.index(cls[s]) for s in starts])
+
+
+def _exact_decision(net: _Net, Vc: np.ndarray, C: Sequence[int], target: tuple,
+                    have: Sequence[_Elt]):
+    """Orbits and parity span of all loops at C (:class:`_ExactLoops`):
+    ("orbit", slot) or ("parity", None) if ``target`` is not a loop, else
+    ("ok", (label, elements)): the exact orbit labels and a few generators (with
+    words) that join the orbits of ``have`` into the exact ones and span the
+    parities, enough for :func:`_construct`."""
+    ex = _ExactLoops(net, Vc, C)
+    k = ex.k
+    label = ex.orbit_labels()
+    for j, x in enumerate(target):
+        if label[j] != label[x]:
+            return "orbit", j
+    roots = sorted(set(label.tolist()))
+    relabel = {r: i for i, r in enumerate(roots)}
+    lab = np.array([relabel[int(x)] for x in label])
+    bit = {i: i for i in range(len(roots))}
+    want = _sign_vector(target, lab, bit)
+    comp = _orbit_labels(k, (e.perm for e in have)) if have else np.arange(k)
+    parent = list(range(k))
+
+    def find(x: int) -> int:
+        while parent[x] != x:
+            parent[x] = parent[parent[x]]
+            x = parent[x]
+        return x
+
+    for j in range(k):
+        parent[find(j)] = find(int(comp[j]))
+    chosen: list[int] = []
+    basis: dict[int, int] = {}  # leading bit -> vector
+    rank = int((np.bincount(lab) >= 2).sum())  # the most the parities can span
+    for a, B in ex.batches():
+        cj = np.array([find(j) for j in range(k)])
+        if len(basis) == rank and len(set(cj.tolist())) == len(roots):
+            break  # the orbits are joined and the parities spanned: nothing more to learn
+        # joins of the orbits so far
+        joins = np.flatnonzero((cj[B] != cj[None, :]).any(axis=1))
+        for i in joins.tolist():
+            row = B[i]
+            new = False
+            for j in range(k):
+                x, y = find(j), find(int(row[j]))
+                if x != y:
+                    parent[x] = y
+                    new = True
+            if new:
+                chosen.append(a + i)
+        if len(basis) == rank:
+            continue
+        sv = ex.sign_vectors(lab, B)
+        rows, first = np.unique(sv, axis=0, return_index=True)
+        for row, i in zip(rows, first.tolist()):
+            v = int.from_bytes(np.packbits(row, bitorder="little").tobytes(), "little")
+            while v:
+                h = v.bit_length() - 1
+                if h not in basis:
+                    basis[h] = v
+                    chosen.append(a + i)
+                    break
+                v ^= basis[h]
+    v = want
+    while v:
+        h = v.bit_length() - 1
+        if h not in basis:
+            return "parity", None
+        v ^= basis[h]
+    return "ok", (lab, ex.elements(sorted(set(chosen) | set(ex.covering()))), ex)
+
+
+def _loop_word(net: _Net, Vc: np.ndarray, S: Sequence[int], T: Sequence[int], limit: int,
+               group_robots: int = 32, R: Sequence[int] | None = None,
+               exact_cells: int = 4 * 10 ** 7):
+    """The ordered motion from S to T by the group of loops at the goal set:
+    ("word", letters), ("no", reason) or ("undecided", reason).
+
+    After an unordered motion W0 to the set T the robots stand permuted; an
+    ordered motion exists iff that permutation is a loop at T (the
+    definition, on every connected graph).  In order:
+
+    1. Local loops (:func:`_local_loops`): if the permutation preserves their
+       orbits, its parities lie in their span and every orbit it moves has a
+       base of 3-cycles, :func:`_construct` builds it.  Any word returned is
+       a product of loops whose permutations are tracked exactly, so a
+       "word" answer is always right.
+    2. At most ``limit`` sets of free vertices: all the generators
+       (:class:`_ExactLoops`, Schreier generators of a BFS tree of the
+       configuration graph) give the exact orbits and GF(2) parity span;
+       "no" answers come only from here or step 3 and name the obstruction.
+       The construction is retried with them.  If an orbit still has no
+       base of 3-cycles, Schreier-Sims with Minkwitz words decides (at most
+       ``group_robots`` robots): the case of groups that contain no 3-cycle
+       at all (a group containing one and acting primitively contains
+       Alt(orbit), Jordan), on 2-connected graphs only Wilson's theta_0 with
+       one free vertex (PGL(2, 5) on 6 robots).
+    3. More than ``limit`` sets: local loops, rotations of cycles and the
+       loops closing in a ball of ``limit`` configurations; if they fail and
+       C(N, free) * (robots + N) <= ``exact_cells``, the generators in
+       arrays decide as in 2.
+
+    In step 3 the exact orbits come first, from :func:`_tagged_orbits`
+    (one robot followed through states "its place, free vertices per
+    component of G minus it", N^2 <= 10^7): a robot outside its orbit is an
+    exact "no" at any number of configurations.
+
+    "undecided" remains only (a) when C(N, free) * (robots + N) exceeds
+    ``exact_cells`` (e.g. 10^3 vertices with 3 free), the orbits allow the
+    permutation and the loops of step 3 do not realise it (by Kornhauser-Miller-Spirakis they do
+    always exist on a 2-connected graph that is not a cycle with 2 or more
+    free vertices, but we have no proof that our local loops generate them;
+    trees and long bridges are where they may not), or (b) when an orbit of
+    more than ``group_robots`` robots has no 3-cycle found although the
+    group has one (not seen on the bench and test corpus).
+
+    >>> from braidlang.families import grid      # 2 x 3, bipartite
+    >>> net = _net(grid(2, 3))
+    >>> _loop_word(net, np.arange(6), [0, 1, 2, 3, 4], [1, 0, 2, 3, 4], 100)[1][:41]
+    'the permutation has the wrong parity: eve'
+    >>> kind, w = _loop_word(net, np.arange(6), [0, 1, 2, 3, 4], [1, 2, 0, 3, 4], 100)
+    >>> kind, _run_ordered(net, [0, 1, 2, 3, 4], w)
+    ('word', [1, 2, 0, 3, 4])
+    """
+    R = list(range(len(S))) if R is None else R
+    C = sorted(T)
+    k = len(C)
+    m = len(Vc) - k
+    W0 = _slide_pairs(net, S, _matching(net, S, T)[0])
+    pos = _run_ordered(net, S, W0)
+    slot = {c: j for j, c in enumerate(C)}
+    robot_at = {p: r for r, p in enumerate(pos)}
+    target = tuple(slot[T[robot_at[c]]] for c in C)
+
+    def orbit_message(j: int) -> str:
+        r = R[robot_at[C[j]]]
+        return f"robot {r + 1} can never reach its goal: no loop of robots moves it there"
+
+    parity_message = ("the permutation has the wrong parity: every loop of the robots is an even "
+                      "permutation on some class of robots where an odd one is required")
+
+    def run(letters: list[int]) -> tuple:
+        return tuple(slot[p] for p in _run_ordered(net, C, letters))
+
+    def word(plan) -> tuple[str, list[int]]:
+        node = None
+        for e in plan:
+            node = _wmul(node, e.node)
+        return "word", _reduced(W0, _expand(node), invert=False)
+
+    if target == tuple(range(k)):
+        return "word", W0
+    total = comb(len(Vc), m)
+    if total <= limit:
+        # few configurations: the exact orbits and parities first (a "no" needs
+        # nothing else), then local loops with the generators that join them
+        kind, val = _exact_decision(net, Vc, C, target, ())
+        if kind == "orbit":
+            return "no", orbit_message(val)
+        if kind == "parity":
+            return "no", parity_message
+        label, extra, ex = val
+        local = _local_loops(net, Vc, C)
+        for elements in (local + extra, local + ex.elements()):
+            plan = _construct(k, elements, target, label)
+            if isinstance(plan, list):
+                return word(plan)
+        # orbits without a base of 3-cycles: Schreier-Sims on them and the signs
+        plan = _construct_exceptional(k, elements, target, label, run)
+        if isinstance(plan, list):
+            return word(plan)
+        if plan == "group":
+            return "no", ("the permutation is not in the group of loops at the goal positions "
+                          "(computed exactly: Schreier-Sims on the orbits without 3-cycles)")
+        # an orbit without a base of 3-cycles: decide by Schreier-Sims
+        if k > group_robots:
+            return "undecided", (f"the group of loops has an orbit without 3-cycles found, and {k} "
+                                 f"robots are more than {group_robots} for Schreier-Sims")
+        w = _group_word(net, Vc, S, T, limit)
+        if w is None:
+            return "no", ("the permutation is not in the group of loops at the goal positions "
+                          "(computed exactly)")
+        if w == "undecided":
+            return "undecided", "Minkwitz' method did not find words for the group of loops"
+        return "word", w
+    # many configurations: the exact orbits by following one robot
+    tagged = _tagged_orbits(net, Vc, C)
+    if tagged is not None:
+        for j, x in enumerate(target):
+            if tagged[j] != tagged[x]:
+                return "no", orbit_message(j)
+    local = _local_loops(net, Vc, C)
+    if local:
+        plan = _construct(k, local, target, _orbit_labels(k, (e.perm for e in local)))
+        if isinstance(plan, list):
+            return word(plan)
+    ball = _goal_loop_group(net, Vc, C, limit, chain=False, partial=True)
+    more = local + _cycle_rotations(net, Vc, C) + [_Elt(p, ("L", w), len(w)) for p, w in ball.pool]
+    plan = _construct(k, more, target, _orbit_labels(k, (e.perm for e in more)))
+    if isinstance(plan, list):
+        return word(plan)
+    if total * (k + net.N) <= exact_cells:
+        kind, val = _exact_decision(net, Vc, C, target, more)
+        if kind == "orbit":
+            return "no", orbit_message(val)
+        if kind == "parity":
+            return "no", parity_message
+        label, extra, _ = val
+        plan = _construct(k, more + extra, target, label)
+        if isinstance(plan, list):
+            return word(plan)
+        plan = _construct_exceptional(k, more + extra, target, label, run)
+        if isinstance(plan, list):
+            return word(plan)
+        return "undecided", (f"the group of loops has an orbit without 3-cycles found "
+                             f"({k} robots, {total} sets of free vertices)")
+    return "undecided", (f"the loops near essential vertices and cycles do not realise the "
+                         f"permutation, and the {total} sets of free vertices are more than "
+                         f"{limit} to compute all loops")
