@@ -483,6 +483,11 @@ class _Space:
         self.index = -1
 
 
+# generators of a generators-only edge space longer than this are walked in
+# normal form in the cylinder relators (see SplitSub.__init__)
+_NF_WALK = 64
+
+
 class SplitSub(Sub):
     """``UD(H, k)`` for connected H with edges and k >= 2, by its last edge e."""
 
@@ -690,8 +695,19 @@ class SplitSub(Sub):
             cu, cv = _insert(Y.base, u), _insert(Y.base, v)
             for s in Y.factors:
                 short = engine.short_gens(s) if engine.short else None
+                # a generators-only edge space (the new edge of an extended
+                # engine) shares no walks with anything memoized: its long
+                # generators are walked in RAAG normal form (homotopic in Y,
+                # so the same relator; wheel_6 x2, n = 4: 4-10x shorter, top
+                # 16 -> 13 ms), short ones by structure (K_5 x3, n = 3: the
+                # normal forms are barely shorter and cost more than they save)
+                long_nf = short is None and type(s) is SplitSub and s.info.get("gens_only")
                 for j in range(len(s.gens)):
-                    if short is None:
+                    if long_nf and len(s.gens[j]) > _NF_WALK:
+                        nfw = engine.normal_gen(s, j)
+                        wu, _ = self.walk(cu, nfw)
+                        wv, _ = self.walk(cv, nfw)
+                    elif short is None:
                         wu, wv = self._walk_gen(s, j, cu), self._walk_gen(s, j, cv)
                     else:
                         wu, _ = self.walk(cu, short[j])
@@ -1043,6 +1059,16 @@ class Engine:
             got = self._short[key] = (s, [Pile(G).extend(w).normal_form() if len(w) > 8 else w
                                           for w in s.gens])
         return got[1]
+
+    def normal_gen(self, s, j: int) -> Word:
+        """Generator j of subproblem s in RAAG normal form (MATH.md 6: a
+        homotopic valid loop), cached on s."""
+        nf = s.info.setdefault("normal_gens", {})
+        w = nf.get(j)
+        if w is None:
+            from .homotopy import Pile
+            w = nf[j] = tuple(Pile(self.graph).extend(s.gens[j]).normal_form())
+        return w
 
     def components(self, vset: frozenset, eset: frozenset) -> list[tuple[frozenset, frozenset]]:
         nbrs = self.nbrs
