@@ -477,9 +477,10 @@ def plan_ordered_motion(G: Graph, start: Iterable, goal: Iterable, method: str =
       transpositions every robot reaches its goal.  If they do not suffice
       (crowded graphs), a BFS of at most min(20000, ``search_limit``) ordered
       states (optimal when it succeeds), then the constructive decision by
-      the group of loops at the goal set (:func:`_loop_word`): after an
-      unordered plan the robots stand permuted, and the permutation must be a
-      loop at the goal set.  Local loops Q * L * Q^-1 (Q gathers free vertices
+      the group of loops at the goal set
+      (:func:`braidlang.loop_group._loop_word`): after an unordered plan the
+      robots stand permuted, and the permutation must be a loop at the goal
+      set.  Local loops Q * L * Q^-1 (Q gathers free vertices
       at a short cycle or an essential vertex, L moves the robots there) give
       3-cycles, transpositions and their orbits; a GF(2) combination fixes the
       parities, and the tokens are put in place one by one with 3-cycles
@@ -495,8 +496,8 @@ def plan_ordered_motion(G: Graph, start: Iterable, goal: Iterable, method: str =
       loops are available that generate a subgroup (local loops, rotations
       of cycles, the loops closing in a ball of ``group_limit``
       configurations): a motion found is correct, but if they fail the
-      answer is "undecided" (see :func:`_loop_word` for when that can
-      happen), after a BFS of at most ``search_limit`` ordered states.
+      answer is "undecided" (see :func:`braidlang.loop_group._loop_word`
+      for when that can happen), after a BFS of at most ``search_limit`` ordered states.
 
     ``ordered_lower_bound`` (the sum of d(start[i], goal[i])) is what the
     moves are measured against; only the exhaustive search is optimal.
