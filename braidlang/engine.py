@@ -486,6 +486,7 @@ class _Space:
 # generators of a generators-only edge space longer than this are walked in
 # normal form in the cylinder relators (see SplitSub.__init__)
 _NF_WALK = 64
+_UNDESCRIBED = "stable letter of an edge space's cylinder (generators-only subproblem)"
 
 
 class SplitSub(Sub):
@@ -545,8 +546,9 @@ class SplitSub(Sub):
         ydists = _distributions(k - 1, [len(c[0]) for c in ycomps])
         ys: list[_Space] = []
         # a generators-only sub needs of its edge spaces only their bases (the
-        # graph of components and the stable letters): no relators, no Tietze
-        yget = (lambda vs_, es_, t: engine.rsub(vs_, es_, t)) if gens_only else \
+        # graph of components and the stable letters): no generators, relators,
+        # tree paths (Engine.bsub)
+        yget = (lambda vs_, es_, t: engine.bsub(vs_, es_, t)) if gens_only else \
             (lambda vs_, es_, t: engine.ysub(vs_, es_, t, vset, eset))
         for d in ydists:
             factors, fcomp = [], []
@@ -638,9 +640,12 @@ class SplitSub(Sub):
             X.goff = len(self.gens)
             for fi, s in enumerate(X.factors):
                 Tinv = inverse_word(X.T)
-                others = [w for w in X.base if w not in s.vset]
-                extra = (f"; the other robots wait at {', '.join(names[w] for w in others)}"
-                         if others and k > s.k else "")
+                if gens_only:  # nobody reads these descriptions: see below
+                    extra = ""
+                else:
+                    others = [w for w in X.base if w not in s.vset]
+                    extra = (f"; the other robots wait at {', '.join(names[w] for w in others)}"
+                             if others and k > s.k else "")
                 if not X.T and not extra:  # the root space: generators pass unchanged
                     self.gens.extend(s.gens)
                     self.descs.extend(s.descs)
@@ -648,7 +653,7 @@ class SplitSub(Sub):
                     continue
                 for j, (gw, gd) in enumerate(zip(s.gens, s.descs)):
                     self.gens.append(join(X.T, gw, Tinv) if X.T else gw)
-                    self.descs.append(gd if "wait at" in gd else gd + extra)
+                    self.descs.append(gd if (gens_only or "wait at" in gd) else gd + extra)
                     self.gstruct.append((X, s, j))
         for b, Y in enumerate(ys):
             au, av = ends_of[b]
@@ -660,7 +665,9 @@ class SplitSub(Sub):
             mid = self._xpath(Xu, cu) + (e + 1,) + inverse_word(self._xpath(Xv, cv))
             Y.goff = len(self.gens)
             self.gens.append(reduce_word(Xu.T + mid + inverse_word(Xv.T)))
-            self.descs.append(self._stable_description(Y, ycomps))
+            # a generators-only sub is an edge space of the new edge only: its
+            # generators enter cylinder relators, never a presentation
+            self.descs.append(_UNDESCRIBED if gens_only else self._stable_description(Y, ycomps))
             self.gstruct.append((Xu, Xv, mid))
         if engine.normalize:
             # the RAAG normal form of a loop is a homotopic loop (MATH.md 6) and a
@@ -1130,6 +1137,67 @@ class Engine:
                 else:  # points, graphs and segments are complete anyway
                     self.subs[key] = s
         return s
+
+    def bsub(self, vset: frozenset, eset: frozenset, k: int) -> "Sub":
+        """The subproblem if it is already computed, else a stand-in with its
+        base only (:meth:`base_of`; no generators): what a generators-only sub
+        needs of its edge spaces."""
+        key = (vset, eset, k)
+        s = self.subs.get(key) or self.gsubs.get(key)
+        if s is None:
+            s = Sub(self, vset, eset, k)
+            s.base = self.base_of(vset, eset, k)
+        return s
+
+    def base_of(self, vset: frozenset, eset: frozenset, k: int) -> Config:
+        """The base configuration the subproblem ``UD(H, k)`` gets, without
+        building it (the same choices as the subproblem classes: a point's
+        vertices, a graph's least vertex, a segment's first k vertices from its
+        lower end, a split's root vertex space).
+
+        >>> from braidlang.families import theta
+        >>> E = Engine(theta(3))
+        >>> V, A = frozenset(range(E.graph.num_vertices)), frozenset(range(E.graph.num_edges))
+        >>> E.base_of(V, A, 2) == E.sub(V, A, 2).base
+        True
+        """
+        key = (vset, eset, k)
+        s = self.subs.get(key) or self.gsubs.get(key)
+        if s is not None:
+            return s.base
+        g = self.graph
+        if k == 0:
+            return ()
+        if (not eset) or (k == len(vset) and not any(g.ends[f][0] == g.ends[f][1] for f in eset)):
+            return tuple(sorted(vset))
+        if k == 1:
+            return (min(vset),)
+        if self.paths and _is_path(self, vset, eset):
+            deg = {w: 0 for w in vset}
+            for f in eset:
+                a, b = g.ends[f]
+                deg[a] += 1
+                deg[b] += 1
+            w = min(w for w in vset if deg[w] <= 1)
+            seq, used = [w], set()
+            while len(seq) < k:
+                f = next(f for f in g.incident[w] if f in eset and f not in used)
+                used.add(f)
+                w = g.other_end(f, w)
+                seq.append(w)
+            return tuple(sorted(seq))
+        rank = self.rank
+        e = max(eset, key=rank.__getitem__)
+        comps = self.components(vset, eset - {e})
+        comps.sort(key=lambda c: (min((rank[f] for f in c[1]), default=len(rank)), min(c[0])))
+        out: list[int] = []
+        left = k
+        for cv, ce in comps:
+            t = min(len(cv), left)
+            left -= t
+            if t:
+                out.extend(self.base_of(cv, ce, t))
+        return tuple(sorted(out))
 
     def ysub(self, vset: frozenset, eset: frozenset, k: int, pv: frozenset, pe: frozenset):
         """An edge-space factor of the subproblem on (pv, pe): Tietze-simplified

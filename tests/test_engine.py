@@ -329,3 +329,38 @@ def test_default_order_follows_history_and_grows_trees():
     K = complete_graph(4)
     order = default_order(K)
     assert sorted(order) == list(range(6)) and order[:3] == [0, 1, 2]
+
+
+@pytest.mark.parametrize("G, n, extend", _incremental_cases()[:4])
+def test_incremental_normal_form_walks_against_oracle(G, n, extend, monkeypatch):
+    """The cylinder relators of the new edge's generators-only edge spaces with
+    every generator walked in RAAG normal form (the threshold at 0, so the
+    branch taken for long generators runs on these small graphs): the oracle
+    and the from-scratch abelian invariants agree."""
+    from braidlang import engine as engine_mod
+    monkeypatch.setattr(engine_mod, "_NF_WALK", 0)
+    clear_cache()
+    braid_group(G, n, discrete=True)
+    G2 = extend(G)
+    P = check_against_oracle(G2, n, rewrite_all=False)
+    assert P.notes["engine"].extended
+    clear_cache()
+    assert braid_group(G2, n, discrete=True).abelian_invariants() == P.abelian_invariants()
+
+
+def test_base_of_equals_the_subproblems_base():
+    """Engine.base_of (the base a generators-only sub takes of its edge spaces
+    without building them) against the base of the subproblem built, over the
+    components of random subgraphs."""
+    for seed in range(30):
+        rng = random.Random(seed)
+        G = random_multigraph(rng.randint(3, 9), rng.randint(3, 14), seed=seed)
+        if seed % 3 == 0:
+            G = G.subdivide(2)
+        E = Engine(G)
+        es = frozenset(f for f in range(G.num_edges) if rng.random() < 0.8)
+        vs = frozenset(w for w in range(G.num_vertices) if rng.random() < 0.9)
+        es = frozenset(f for f in es if G.ends[f][0] in vs and G.ends[f][1] in vs)
+        for cv, ce in E.components(vs, es):
+            for k in range(0, min(len(cv), 4) + 1):
+                assert E.base_of(cv, ce, k) == E.sub(cv, ce, k).base
