@@ -47,7 +47,9 @@ spanning tree of the graph of components) memoized per start
 (:meth:`SplitSub._walk_gen`, :meth:`SplitSub._walk_path`).  Only a generating
 set of an edge group enters the relators, so in an engine extended by one edge
 (:meth:`Engine.extend`) the new edge's edge spaces are computed
-generators-only (:meth:`Engine.ysub`).
+generators-only (:meth:`Engine.ysub`), and their generators longer than
+``_NF_WALK`` letters are walked in RAAG normal form (homotopic in the edge
+space, so the same cylinder relator, and several times shorter).
 
 >>> from braidlang.families import star
 >>> E = Engine(star(3))
