@@ -61,6 +61,7 @@ import scipy.sparse as sp
 from scipy.sparse.csgraph import breadth_first_order, connected_components, dijkstra
 
 from .blockcut import mask_adjacency
+from .graph import Graph
 # this module builds on the unordered planner; planning imports it only inside
 # the ordered planner, so there is no cycle at import time
 from .planning import _Net, _matching, _net, _run_ordered, _slide_pairs
@@ -1497,6 +1498,159 @@ def _tagged_orbits(net: _Net, Vc: np.ndarray, C: Sequence[int], max_cells: int =
     return np.array([starts.index(cls[s]) for s in starts])
 
 
+# ---- the exact generators at any size: the braid group of the holes
+#
+# The complement c -> V - c is an isomorphism of cube complexes UD(G, k) =
+# UD(G, N - k): a robot crossing an edge from b to a is a hole crossing it
+# from a to b, and squares go to squares.  So the group of loops at C, acting
+# on the robots, is the image of B_m(G) = pi_1 UD(G, m) at the holes V - C
+# under "the permutation of the robots" (a square permutes nobody, so this
+# factors through pi_1): the engine's generators of the holes' braid group,
+# each letter negated, generate it exactly, with no configuration listed.
+
+
+# with at most this many sets of holes (C(N, m)) their braid group is computed
+# (:func:`_hole_loops`): measured CPU and peak memory of the engine,
+# m = 2: 20 x 20 grid 0.4 s, 1000-vertex sparse graph 1.8 s (650 MB),
+# 3000-vertex tree 9 s (2.6 GB); m = 3: 14 x 14 grid 2.2 s, 200-vertex sparse
+# graph 2.2 s (29120 generators, 760 MB), 300-vertex tree 1.4 s (54176
+# generators, 900 MB); beyond it trees grow worst (600 vertices, m = 3: 15 s,
+# 208k generators, 6 GB)
+HOLE_LIMIT = 2 * 10 ** 6
+
+
+def _hole_graph(net: _Net, Vc: Sequence[int]) -> tuple[Graph, list[int], list[int]]:
+    """The simple graph of the component on Vc (its vertex i is Vc[i], same
+    names) and, for each of its edges j, the robot's letters in ``net``: a
+    hole crossing j forwards (a -> b) is a robot going from b to a."""
+    Vc = [int(v) for v in Vc]
+    N = net.N
+    up = sp.triu(net.A[Vc][:, Vc], k=1).tocoo()
+    a_, b_ = up.row.tolist(), up.col.tolist()
+    names = [net.graph.name(v) for v in Vc]
+    H = Graph(names, [(names[a], names[b]) for a, b in zip(a_, b_)])
+    fwd = [net.letters[Vc[b] * N + Vc[a]] for a, b in zip(a_, b_)]
+    back = [net.letters[Vc[a] * N + Vc[b]] for a, b in zip(a_, b_)]
+    return H, fwd, back
+
+
+def _hole_loops(net: _Net, Vc: Sequence[int], C: Sequence[int]) -> list[_Elt]:
+    """Generators of the group of all loops at C (robots at C, the holes at
+    Vc - C), from a generating set of the holes' braid group B_m(G_c) =
+    pi_1 UD(G_c, m) at Vc - C: the engine's generators-only subproblem
+    (:meth:`braidlang.engine.Engine.rsub`; no relators, the same generators
+    as ``braid_group(G_c, m, discrete=True)``: grid 20 x 20 with m = 2 holes
+    0.40 s instead of 11.8 s CPU), conjugated to the holes by its tree path,
+    every letter read as the robot's opposite move.  One element per
+    permutation (the shortest word), the identity left out; slot j is the
+    robot at C[j] (C sorted), as everywhere here.
+
+    >>> from braidlang.families import grid      # 2 x 3, one hole
+    >>> net = _net(grid(2, 3))
+    >>> [e.perm for e in _hole_loops(net, np.arange(6), [0, 1, 2, 3, 4])]  # B_1: two cycles
+    [(0, 2, 4, 3, 1), (4, 1, 2, 0, 3)]
+    """
+    import gc
+    from .engine import Engine, inverse_word, join
+    Vc = [int(v) for v in Vc]
+    at = {v: i for i, v in enumerate(Vc)}
+    C = sorted(int(c) for c in C)
+    Cset = set(C)
+    holes = tuple(sorted(at[v] for v in Vc if v not in Cset))
+    if not holes or len(holes) == len(Vc):
+        return []
+    H, fwd, back = _hole_graph(net, Vc)
+    was = gc.isenabled()
+    gc.disable()  # the engine makes millions of tuples and hardly any cycles (groups.py)
+    try:
+        top = Engine(H).rsub(frozenset(range(H.num_vertices)), frozenset(range(H.num_edges)),
+                             len(holes))
+        conj = top.path(holes) if tuple(top.base) != holes else ()
+        gens = list(top.gens)
+    finally:
+        if was:
+            gc.enable()
+    inv = inverse_word(conj)
+    ends = H.ends
+    ne = H.num_edges
+    # per signed hole letter x (list index x, negative from the end): the
+    # robot's move src -> dst and its letter in net
+    src, dst, rob = [0] * (2 * ne + 1), [0] * (2 * ne + 1), [0] * (2 * ne + 1)
+    for j, (a, b) in enumerate(ends):
+        src[j + 1], dst[j + 1], rob[j + 1] = b, a, fwd[j]
+        src[-(j + 1)], dst[-(j + 1)], rob[-(j + 1)] = a, b, back[j]
+    start = [-1] * len(Vc)
+    for j, c in enumerate(C):
+        start[at[c]] = j
+    best: dict[tuple, list[int]] = {}
+    ident = tuple(range(len(C)))
+    for w in gens:
+        word = join(inv, w, conj)
+        occ = list(start)
+        for x in word:
+            s = src[x]
+            occ[dst[x]] = occ[s]
+            occ[s] = -1
+        p = [0] * len(C)
+        for i, c in enumerate(C):
+            p[occ[at[c]]] = i
+        p = tuple(p)
+        if p != ident and (p not in best or len(best[p]) > len(word)):
+            best[p] = word
+    out = [_Elt(p, ("L", [rob[x] for x in w]), len(w)) for p, w in best.items()]
+    out.sort(key=lambda e: e.length)
+    return out
+
+
+def _in_parity_span(target: Sequence[int], elements: Sequence[_Elt], label: np.ndarray) -> bool:
+    """Whether the sign vector of ``target`` on the orbits ``label`` lies in
+    the GF(2) span of the elements' (exact when they generate the group: the
+    signs on the orbits are a homomorphism to GF(2)^orbits)."""
+    bit = {r: i for i, r in enumerate(sorted(set(int(x) for x in label)))}
+    basis: dict[int, int] = {}
+
+    def reduce(v: int) -> int:
+        while v and v.bit_length() - 1 in basis:
+            v ^= basis[v.bit_length() - 1]
+        return v
+
+    want = _sign_vector(target, label, bit)
+    for e in elements:
+        if not reduce(want):
+            return True
+        v = reduce(_sign_vector(e.perm, label, bit))
+        if v:
+            basis[v.bit_length() - 1] = v
+    return not reduce(want)
+
+
+def _hole_decision(k: int, have: Sequence[_Elt], hole: Sequence[_Elt], target: tuple, run):
+    """The exact decision from generators ``hole`` of the whole group of loops
+    (:func:`_hole_loops`), with ``have`` (loops with shorter words) tried
+    first: ("orbit", slot), ("parity", None) or ("group", None) if ``target``
+    is not a loop (exact: the orbits and the GF(2) span of the sign vectors of
+    a generating set are those of the group; Schreier-Sims on the orbits
+    without 3-cycles), ("plan", elements) if it is, ("cover", None) if an
+    orbit has no 3-cycles found and is too big for Schreier-Sims
+    (:func:`_construct_exceptional`)."""
+    label = _orbit_labels(k, (e.perm for e in hole))
+    for j, x in enumerate(target):
+        if label[j] != label[x]:
+            return "orbit", j
+    elements = list(have) + list(hole)
+    plan = _construct(k, elements, target, label)
+    if isinstance(plan, list):
+        return "plan", plan
+    if plan == "parity":
+        return "parity", None
+    plan = _construct_exceptional(k, elements, target, label, run)
+    if isinstance(plan, list):
+        return "plan", plan
+    if plan == "group":
+        return "group", None
+    return "cover", None
+
+
 def _exact_decision(net: _Net, Vc: np.ndarray, C: Sequence[int], target: tuple,
                     have: Sequence[_Elt]):
     """Orbits and parity span of all loops at C (:class:`_ExactLoops`):
@@ -1569,7 +1723,7 @@ def _exact_decision(net: _Net, Vc: np.ndarray, C: Sequence[int], target: tuple,
 
 def _loop_word(net: _Net, Vc: np.ndarray, S: Sequence[int], T: Sequence[int], limit: int,
                group_robots: int = 32, R: Sequence[int] | None = None,
-               exact_cells: int = 4 * 10 ** 7):
+               exact_cells: int = 4 * 10 ** 7, hole_limit: int = HOLE_LIMIT):
     """The ordered motion from S to T by the group of loops at the goal set:
     ("word", letters), ("no", reason) or ("undecided", reason).
 
@@ -1648,7 +1802,7 @@ def _loop_word(net: _Net, Vc: np.ndarray, S: Sequence[int], T: Sequence[int], li
     if target == tuple(range(k)):
         return "word", W0
     total = comb(len(Vc), m)
-    if total <= limit:
+    if total <= limit and total * (k + net.N) <= exact_cells:
         # few configurations: the exact orbits and parities first (a "no" needs
         # nothing else), then local loops with the generators that join them
         kind, val = _exact_decision(net, Vc, C, target, ())
@@ -1680,7 +1834,35 @@ def _loop_word(net: _Net, Vc: np.ndarray, S: Sequence[int], T: Sequence[int], li
         if w == "undecided":
             return "undecided", "Minkwitz' method did not find words for the group of loops"
         return "word", w
-    # many configurations: the exact orbits by following one robot
+    if total <= hole_limit:
+        # many configurations, few holes: the exact generators from their braid
+        # group; orbits and parities first (a "no" needs nothing else), then
+        # local loops alone (short words), then both
+        hole = _hole_loops(net, Vc, C)
+        label = _orbit_labels(k, (e.perm for e in hole))
+        for j, x in enumerate(target):
+            if label[j] != label[x]:
+                return "no", orbit_message(j)
+        if not _in_parity_span(target, hole, label):
+            return "no", parity_message
+        local = _local_loops(net, Vc, C)
+        if local:
+            plan = _construct(k, local, target, _orbit_labels(k, (e.perm for e in local)))
+            if isinstance(plan, list):
+                return word(plan)
+        kind, val = _hole_decision(k, local, hole, target, run)
+        if kind == "plan":
+            return word(val)
+        if kind == "orbit":
+            return "no", orbit_message(val)
+        if kind == "parity":
+            return "no", parity_message
+        if kind == "group":
+            return "no", ("the permutation is not in the group of loops at the goal positions "
+                          "(computed exactly: Schreier-Sims on the orbits without 3-cycles)")
+        return "undecided", (f"the group of loops has an orbit without 3-cycles found, too big "
+                             f"for Schreier-Sims ({k} robots)")
+    # many configurations and holes: the exact orbits by following one robot
     tagged = _tagged_orbits(net, Vc, C)
     if tagged is not None:
         for j, x in enumerate(target):
