@@ -16,7 +16,8 @@ tuples p (slot j goes to p[j]) and products read left to right, like words.
   and, with at most ``limit`` sets of free vertices, all loops: the Schreier
   generators of a BFS tree of the unordered configuration graph, one per
   non-tree step (:class:`_ExactLoops` in arrays, :func:`_goal_loop_group` as
-  tuples; a ball of ``limit`` configurations beyond that).
+  tuples; a ball of ``limit`` configurations beyond that, and the holes'
+  braid group, below).
 * Orbits and parities.  The group is a subgroup of the product of the
   symmetric groups of its orbits.  The exact orbits come from all the
   generators, or, at any number of configurations, from one robot followed
@@ -24,6 +25,12 @@ tuples p (slot j goes to p[j]) and products read left to right, like words.
   (:func:`_tagged_orbits`); a robot outside its orbit is an exact "no".  The
   sign vector of a permutation on the orbits must lie in the GF(2) span of
   the generators' sign vectors (else "no": the wrong parity).
+* The holes' braid group.  The complement c -> V - c is an isomorphism of
+  cube complexes UD(G, k) = UD(G, N - k), so the generators of B_m(G) at the
+  holes V - C (the engine, generators only), every letter read as the robot's
+  opposite move, generate all loops at C exactly without listing
+  configurations (:func:`_hole_loops`; C(N, m) up to ``HOLE_LIMIT``): exact
+  orbits and parities beyond ``limit``.
 * 3-cycles.  Generators that are 3-cycles, powers of generators with one
   3-cycle, and products or commutators of two with exactly one common point
   (:func:`_three_cycles`); conjugating them along an orbit gives a
@@ -40,9 +47,10 @@ Words stay lazy (nested products ``("*", a, b)``, inverses ``("~", a)``,
 letters ``("L", [...])``, see :func:`_expand`) until the end: conjugation
 chains share subwords.  Any word returned is a product of loops whose
 permutations are tracked exactly, so a "word" answer is always right;
-"undecided" remains only where the configurations are too many to compute
-all loops and the loops found do not realise the permutation (see
-:func:`_loop_word`).  bench/README.md ("Motion planning") has the figures.
+"undecided" remains only where the sets of holes are too many for their braid
+group (more than ``HOLE_LIMIT`` or more than ``HOLE_VERTICES`` vertices) and
+the loops found do not realise the permutation, or where an orbit without
+3-cycles found is too big for Schreier-Sims (see :func:`_loop_word`).  bench/README.md ("Motion planning") has the figures.
 
 >>> from braidlang.families import grid      # 2 x 3, bipartite
 >>> net = _net(grid(2, 3))
@@ -1509,14 +1517,17 @@ def _tagged_orbits(net: _Net, Vc: np.ndarray, C: Sequence[int], max_cells: int =
 # each letter negated, generate it exactly, with no configuration listed.
 
 
-# with at most this many sets of holes (C(N, m)) their braid group is computed
-# (:func:`_hole_loops`): measured CPU and peak memory of the engine,
-# m = 2: 20 x 20 grid 0.4 s, 1000-vertex sparse graph 1.8 s (650 MB),
-# 3000-vertex tree 9 s (2.6 GB); m = 3: 14 x 14 grid 2.2 s, 200-vertex sparse
-# graph 2.2 s (29120 generators, 760 MB), 300-vertex tree 1.4 s (54176
-# generators, 900 MB); beyond it trees grow worst (600 vertices, m = 3: 15 s,
-# 208k generators, 6 GB)
-HOLE_LIMIT = 2 * 10 ** 6
+# The holes' braid group (:func:`_hole_loops`) is computed with at most
+# HOLE_LIMIT sets of holes C(N, m) and HOLE_VERTICES vertices; before the local
+# loops when C(N, m) <= HOLE_FIRST (cheap), after them otherwise.  Measured
+# (_hole_loops, CPU s and peak memory of the process): m = 2: 20 x 20 grid
+# 0.4 s, 30 x 30 grid 2.6 s (850 MB), 1000-vertex sparse graph 1.8 s (650 MB),
+# 2000-vertex sparse 10 s (2.7 GB; memory grows like N^2, so the vertex cap);
+# m = 3: 14 x 14 grid 2.2 s, 300-vertex tree 3.8 s (900 MB), 20 x 20 grid 21 s
+# (700 MB); beyond: 600-vertex tree, m = 3 (36e6 sets) 6 GB.
+HOLE_LIMIT = 12 * 10 ** 6
+HOLE_VERTICES = 2000
+HOLE_FIRST = 2 * 10 ** 6
 
 
 def _hole_graph(net: _Net, Vc: Sequence[int]) -> tuple[Graph, list[int], list[int]]:
@@ -1723,47 +1734,54 @@ def _exact_decision(net: _Net, Vc: np.ndarray, C: Sequence[int], target: tuple,
 
 def _loop_word(net: _Net, Vc: np.ndarray, S: Sequence[int], T: Sequence[int], limit: int,
                group_robots: int = 32, R: Sequence[int] | None = None,
-               exact_cells: int = 4 * 10 ** 7, hole_limit: int = HOLE_LIMIT):
+               exact_cells: int = 4 * 10 ** 7, hole_limit: int = HOLE_LIMIT,
+               hole_vertices: int = HOLE_VERTICES, hole_first: int = HOLE_FIRST):
     """The ordered motion from S to T by the group of loops at the goal set:
     ("word", letters), ("no", reason) or ("undecided", reason).
 
     After an unordered motion W0 to the set T the robots stand permuted; an
     ordered motion exists iff that permutation is a loop at T (the
-    definition, on every connected graph).  In order:
+    definition, on every connected graph).  Any word returned is a product
+    of loops whose permutations are tracked exactly, so a "word" answer is
+    always right; every "no" below is exact and names its obstruction.
 
-    1. Local loops (:func:`_local_loops`): if the permutation preserves their
-       orbits, its parities lie in their span and every orbit it moves has a
-       base of 3-cycles, :func:`_construct` builds it.  Any word returned is
-       a product of loops whose permutations are tracked exactly, so a
-       "word" answer is always right.
-    2. At most ``limit`` sets of free vertices: all the generators
-       (:class:`_ExactLoops`, Schreier generators of a BFS tree of the
-       configuration graph) give the exact orbits and GF(2) parity span;
-       "no" answers come only from here or step 3 and name the obstruction.
-       The construction is retried with them.  If an orbit still has no
-       base of 3-cycles, Schreier-Sims with Minkwitz words decides (at most
-       ``group_robots`` robots): the case of groups that contain no 3-cycle
-       at all (a group containing one and acting primitively contains
-       Alt(orbit), Jordan), on 2-connected graphs only Wilson's theta_0 with
-       one free vertex (PGL(2, 5) on 6 robots).
-    3. More than ``limit`` sets: local loops, rotations of cycles and the
-       loops closing in a ball of ``limit`` configurations; if they fail and
-       C(N, free) * (robots + N) <= ``exact_cells``, the generators in
-       arrays decide as in 2.
+    1. At most ``limit`` sets of free vertices (and C(N, m) (robots + N) <=
+       ``exact_cells``): all the generators (:class:`_ExactLoops`, Schreier
+       generators of a BFS tree of the configuration graph) give the exact
+       orbits and GF(2) parity span ("no" if the permutation leaves them),
+       then local loops (:func:`_local_loops`) and 3-cycles build it
+       (:func:`_construct`); orbits without a base of 3-cycles go to
+       Schreier-Sims with Minkwitz words (:func:`_construct_exceptional`,
+       and :func:`_group_word` for at most ``group_robots`` robots): groups
+       with no 3-cycle at all, on 2-connected graphs only Wilson's theta_0
+       with one free vertex (PGL(2, 5) on 6 robots).
+    2. More, but C(N, m) <= ``hole_limit`` and N <= ``hole_vertices``: the
+       generators of the holes' braid group B_m(G) at V - T, read as robot
+       motions (:func:`_hole_loops`), generate all loops at T, so their
+       orbits and parity span are exact ("no" as in 1; computed first when
+       C(N, m) <= ``hole_first``, else after the local loops).  Local loops
+       alone are tried first (short words), then with cycle rotations, the
+       loops of a ball of ``limit`` configurations and the holes' generators
+       (:func:`_hole_decision`: 3-cycles, Schreier-Sims on orbits without).
+    3. Beyond that: the exact orbits of one followed robot
+       (:func:`_tagged_orbits`, N^2 <= 10^7: "no" if the permutation leaves
+       them), local loops, rotations, the ball; if they fail and C(N, m)
+       (robots + N) <= ``exact_cells``, the generators in arrays decide as
+       in 1.
 
-    In step 3 the exact orbits come first, from :func:`_tagged_orbits`
-    (one robot followed through states "its place, free vertices per
-    component of G minus it", N^2 <= 10^7): a robot outside its orbit is an
-    exact "no" at any number of configurations.
-
-    "undecided" remains only (a) when C(N, free) * (robots + N) exceeds
-    ``exact_cells`` (e.g. 10^3 vertices with 3 free), the orbits allow the
-    permutation and the loops of step 3 do not realise it (by Kornhauser-Miller-Spirakis they do
-    always exist on a 2-connected graph that is not a cycle with 2 or more
-    free vertices, but we have no proof that our local loops generate them;
-    trees and long bridges are where they may not), or (b) when an orbit of
-    more than ``group_robots`` robots has no 3-cycle found although the
-    group has one (not seen on the bench and test corpus).
+    "undecided" remains only (a) in case 3, when the loops found do not
+    realise the permutation: more than ``hole_limit`` sets of holes (e.g.
+    3 free vertices on 400 vertices is 1.06e7, inside; 3 on 1000 is not) or
+    more than ``hole_vertices`` vertices, and the orbits allow the
+    permutation (the parity is not checked exactly there; by
+    Kornhauser-Miller-Spirakis every permutation is a loop on a
+    2-connected graph that is not a cycle with 2 or more free vertices,
+    but we have no proof that our local loops generate them; trees and long
+    bridges are where they may not); or (b) in cases 1-2, when the exact
+    generators leave an orbit without 3-cycles found that is bigger than
+    Schreier-Sims takes here (more than ``group_robots`` robots in case 1,
+    60 in case 2; not seen on the bench and test corpus: a group with a
+    3-cycle on a primitive orbit contains Alt(orbit), Jordan).
 
     >>> from braidlang.families import grid      # 2 x 3, bipartite
     >>> net = _net(grid(2, 3))
@@ -1834,47 +1852,57 @@ def _loop_word(net: _Net, Vc: np.ndarray, S: Sequence[int], T: Sequence[int], li
         if w == "undecided":
             return "undecided", "Minkwitz' method did not find words for the group of loops"
         return "word", w
-    if total <= hole_limit:
-        # many configurations, few holes: the exact generators from their braid
-        # group; orbits and parities first (a "no" needs nothing else), then
-        # local loops alone (short words), then both
-        hole = _hole_loops(net, Vc, C)
+    # many configurations.  With few enough sets of holes the holes' braid
+    # group gives all the loops (exact); when it is cheap, first, so that a
+    # "no" needs nothing else; else the exact orbits of one followed robot
+    holes_ok = total <= hole_limit and len(Vc) <= hole_vertices
+    hole = None
+
+    def exact_no() -> str | None:
         label = _orbit_labels(k, (e.perm for e in hole))
         for j, x in enumerate(target):
             if label[j] != label[x]:
-                return "no", orbit_message(j)
-        if not _in_parity_span(target, hole, label):
-            return "no", parity_message
-        local = _local_loops(net, Vc, C)
-        if local:
-            plan = _construct(k, local, target, _orbit_labels(k, (e.perm for e in local)))
-            if isinstance(plan, list):
-                return word(plan)
-        kind, val = _hole_decision(k, local, hole, target, run)
+                return orbit_message(j)
+        return None if _in_parity_span(target, hole, label) else parity_message
+
+    if holes_ok and total <= hole_first:
+        hole = _hole_loops(net, Vc, C)
+        why = exact_no()
+        if why:
+            return "no", why
+    else:
+        tagged = _tagged_orbits(net, Vc, C)
+        if tagged is not None:
+            for j, x in enumerate(target):
+                if tagged[j] != tagged[x]:
+                    return "no", orbit_message(j)
+    local = _local_loops(net, Vc, C)
+    if local:
+        plan = _construct(k, local, target, _orbit_labels(k, (e.perm for e in local)))
+        if isinstance(plan, list):
+            return word(plan)
+    # rotations and the ball's loops are shorter than the holes' generators
+    # (1000-vertex sparse graph, 2 free: 174404 moves with them, 254172 without)
+    ball = _goal_loop_group(net, Vc, C, limit, chain=False, partial=True)
+    more = local + _cycle_rotations(net, Vc, C) + [_Elt(p, ("L", w), len(w)) for p, w in ball.pool]
+    if holes_ok:
+        if hole is None:
+            hole = _hole_loops(net, Vc, C)
+            why = exact_no()
+            if why:
+                return "no", why
+        kind, val = _hole_decision(k, more, hole, target, run)
         if kind == "plan":
             return word(val)
-        if kind == "orbit":
+        if kind == "orbit":  # not reached: exact_no checked the same orbits and parities
             return "no", orbit_message(val)
         if kind == "parity":
             return "no", parity_message
         if kind == "group":
             return "no", ("the permutation is not in the group of loops at the goal positions "
                           "(computed exactly: Schreier-Sims on the orbits without 3-cycles)")
-        return "undecided", (f"the group of loops has an orbit without 3-cycles found, too big "
-                             f"for Schreier-Sims ({k} robots)")
-    # many configurations and holes: the exact orbits by following one robot
-    tagged = _tagged_orbits(net, Vc, C)
-    if tagged is not None:
-        for j, x in enumerate(target):
-            if tagged[j] != tagged[x]:
-                return "no", orbit_message(j)
-    local = _local_loops(net, Vc, C)
-    if local:
-        plan = _construct(k, local, target, _orbit_labels(k, (e.perm for e in local)))
-        if isinstance(plan, list):
-            return word(plan)
-    ball = _goal_loop_group(net, Vc, C, limit, chain=False, partial=True)
-    more = local + _cycle_rotations(net, Vc, C) + [_Elt(p, ("L", w), len(w)) for p, w in ball.pool]
+        return "undecided", ("the group of loops (its generators computed exactly) has orbits "
+                             "without 3-cycles found, more than 60 robots for Schreier-Sims")
     plan = _construct(k, more, target, _orbit_labels(k, (e.perm for e in more)))
     if isinstance(plan, list):
         return word(plan)
@@ -1894,5 +1922,6 @@ def _loop_word(net: _Net, Vc: np.ndarray, S: Sequence[int], T: Sequence[int], li
         return "undecided", (f"the group of loops has an orbit without 3-cycles found "
                              f"({k} robots, {total} sets of free vertices)")
     return "undecided", (f"the loops near essential vertices and cycles do not realise the "
-                         f"permutation, and the {total} sets of free vertices are more than "
-                         f"{limit} to compute all loops")
+                         f"permutation, and the {total} sets of free vertices on {len(Vc)} "
+                         f"vertices are too many to compute all loops (at most {hole_limit} "
+                         f"sets on {hole_vertices} vertices for the holes' braid group)")
