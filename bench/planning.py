@@ -117,7 +117,9 @@ def crowded() -> None:
              ("grid 8x8", grid(8, 8), 1), ("grid 8x8", grid(8, 8), 2), ("grid 10x10", grid(10, 10), 3),
              ("sparse 200", sparse(300, 0), 2), ("theta(3,20)", theta(3, 20), 1),
              ("tree 300", random_tree(300, seed=2), 2), ("tree 1000", random_tree(1000, seed=3), 2),
-             ("sparse 1000", sparse(1500, 1), 2), ("grid 20x20", grid(20, 20), 2)]
+             ("sparse 1000", sparse(1500, 1), 2), ("grid 20x20", grid(20, 20), 2),
+             ("grid 20x20", grid(20, 20), 1), ("tree 300", random_tree(300, seed=2), 3),
+             ("grid 20x20", grid(20, 20), 3)]
     print(f"{'graph':11s} {'V':>4s} {'free':>4s} {'goal':>4s} {'cpu s':>7s}  result")
     for name, G, m in cases:
         k = G.num_vertices - m

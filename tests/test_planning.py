@@ -890,9 +890,10 @@ def test_exact_loop_arrays_agree_with_the_tuple_pool():
 
 
 def test_beyond_the_configuration_limit():
-    """Over ``group_limit`` sets of free vertices: the followed robot's
-    orbits, local loops, cycle rotations and the array generators still
-    decide, even with no configurations enumerated (exact_cells=0)."""
+    """Over ``group_limit`` sets of free vertices and without the holes'
+    braid group (hole_limit=0): the followed robot's orbits, local loops,
+    cycle rotations and the array generators still decide, even with no
+    configurations enumerated (exact_cells=0)."""
     from braidlang import loop_group as P
     from braidlang.planning import plan_ordered_motion
     G = caterpillar(20)
@@ -905,7 +906,8 @@ def test_beyond_the_configuration_limit():
     net = P._net(G)
     Si, Ti = [G.index(v) for v in S], [G.index(v) for v in T]
     # nothing enumerated at all: the exact orbits of one followed robot say no
-    kind, why = P._loop_word(net, np.arange(G.num_vertices), Si, Ti, 10, exact_cells=0)
+    kind, why = P._loop_word(net, np.arange(G.num_vertices), Si, Ti, 10, exact_cells=0,
+                                   hole_limit=0)
     assert kind == "no" and "can never reach its goal" in why
     # feasible goals are planned without the exact generators
     rng = random.Random(4)
@@ -915,7 +917,8 @@ def test_beyond_the_configuration_limit():
         T = random_walk_goal(G, S, 3000, rng)
         net = P._net(G)
         Si, Ti = [G.index(v) for v in S], [G.index(v) for v in T]
-        kind, w = P._loop_word(net, np.arange(G.num_vertices), Si, Ti, 10, exact_cells=0)
+        kind, w = P._loop_word(net, np.arange(G.num_vertices), Si, Ti, 10, exact_cells=0,
+                                   hole_limit=0)
         assert kind == "word"
         check_ordered(G, Motion(G, S, w, ordered=True), S, T)
 
@@ -970,3 +973,94 @@ def test_tagged_orbits_are_the_orbits_of_the_loop_group(seed, kind, m):
     a = P._ExactLoops(net, np.arange(N), C).orbit_labels().tolist()
     b = P._tagged_orbits(net, np.arange(N), C).tolist()
     assert len(set(zip(a, b))) == len(set(a)) == len(set(b))
+
+
+# ------------- the group of loops from the holes' braid group (issue 6)
+#
+# The complement c -> V - c is an isomorphism UD(G, k) = UD(G, N - k), so the
+# generators of B_m(G) at the holes, read as robot moves, generate all loops
+# at the goal set: checked against the Schreier generators of the whole
+# configuration graph (an independent computation) by sympy's group order.
+
+def _sympy_order(perms) -> int:
+    from sympy.combinatorics import Permutation, PermutationGroup
+    perms = [list(p) for p in perms]
+    return PermutationGroup([Permutation(p) for p in perms]).order() if perms else 1
+
+
+def _random_connected(rng: random.Random) -> Graph:
+    nv = rng.randint(6, 12)
+    es = [(str(rng.randrange(i)), str(i)) for i in range(1, nv)]
+    es += [tuple(map(str, rng.sample(range(nv), 2))) for _ in range(rng.randint(0, nv))]
+    return Graph.from_edges([str(i) for i in range(nv)], es)
+
+
+HOLE_CASES = [(grid(3, 3), 1), (grid(3, 3), 2), (grid(3, 4), 1), (grid(3, 4), 3), (petersen(), 1),
+              (petersen(), 2), (theta(3, 3), 1), (theta(3, 4), 2), (random_tree(12, seed=1), 2),
+              (random_tree(12, seed=2), 3), (wheel(6), 1)]
+
+
+@pytest.mark.parametrize("case", range(len(HOLE_CASES) + 8))
+def test_hole_braid_group_generates_all_loops(case):
+    from braidlang import loop_group as P
+    rng = random.Random(case)
+    G, m = HOLE_CASES[case] if case < len(HOLE_CASES) else (_random_connected(rng), rng.randint(1, 3))
+    net, N = P._net(G), G.num_vertices
+    C = sorted(rng.sample(range(N), N - m))
+    slot = {c: j for j, c in enumerate(C)}
+    hole = P._hole_loops(net, np.arange(N), C)
+    for e in hole:  # a valid ordered loop at C realising its permutation
+        M = Motion(G, C, P._expand(e.node), ordered=True, check=True)
+        assert tuple(slot[i] for i in M.end_idx) == e.perm
+    pool = [p for p, _ in P._goal_loop_group(net, np.arange(N), C, 10 ** 6, chain=False).pool]
+    a, b = P._orbit_labels(len(C), (e.perm for e in hole)), P._orbit_labels(len(C), pool)
+    assert len(set(zip(a.tolist(), b.tolist()))) == len(set(a.tolist())) == len(set(b.tolist()))
+    assert _sympy_order(e.perm for e in hole) == _sympy_order(pool)
+    if m == 1:  # B_1(G) is free on the cycles of a spanning tree: one per independent cycle at most
+        assert len(hole) <= G.betti_number()
+
+
+def test_hole_decisions_on_big_instances_agree_with_tagged_orbits():
+    """Beyond group_limit (2 free vertices on a 300-vertex tree, a 200-vertex
+    sparse graph): the holes' orbits are the followed robot's orbits, and the
+    decision is "no" exactly for goals that leave them."""
+    from braidlang import loop_group as P
+    rng = random.Random(5)
+    nv = 200
+    es = [(str(rng.randrange(i)), str(i)) for i in range(1, nv)] + \
+        [tuple(map(str, rng.sample(range(nv), 2))) for _ in range(100)]
+    for G in (random_tree(300, seed=2), Graph.from_edges([str(i) for i in range(nv)], es)):
+        net, N = P._net(G), G.num_vertices
+        S, T = rng.sample(range(N), N - 2), rng.sample(range(N), N - 2)
+        C = sorted(T)
+        lab = P._orbit_labels(len(C), (e.perm for e in P._hole_loops(net, np.arange(N), C)))
+        tag = P._tagged_orbits(net, np.arange(N), C)
+        assert len(set(zip(lab.tolist(), tag.tolist()))) == len(set(lab.tolist())) == len(set(tag.tolist()))
+        kind, val = P._loop_word(net, np.arange(N), S, T, 1000)
+        W0 = P._slide_pairs(net, S, P._matching(net, S, T)[0])
+        pos = P._run_ordered(net, S, W0)
+        slot = {c: j for j, c in enumerate(C)}
+        robot_at = {p: r for r, p in enumerate(pos)}
+        target = [slot[T[robot_at[c]]] for c in C]
+        leaves = any(tag[j] != tag[x] for j, x in enumerate(target))
+        assert kind == ("no" if leaves else "word")
+        if kind == "word":
+            assert tuple(Motion(G, S, val, ordered=True, check=True).end_idx) == tuple(T)
+
+
+def test_one_free_vertex_parity_on_a_big_bipartite_grid():
+    """Wilson: the 20 x 20 grid with one free vertex (399 robots, beyond
+    exact_cells for the array generators): an odd permutation of the robots
+    is impossible (the parity obstruction, now exact from the holes' B_1),
+    an even one gets a motion."""
+    from braidlang import loop_group as P
+    G = grid(20, 20)
+    net, N = P._net(G), G.num_vertices
+    C = list(range(N - 1))
+    odd = [1, 0] + C[2:]
+    kind, why = P._loop_word(net, np.arange(N), C, odd, 100, exact_cells=0)
+    assert kind == "no" and "wrong parity" in why
+    even = [1, 2, 0] + C[3:]
+    kind, w = P._loop_word(net, np.arange(N), C, even, 100, exact_cells=0)
+    assert kind == "word"
+    assert list(Motion(G, C, w, ordered=True, check=True).end_idx) == even
