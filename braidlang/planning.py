@@ -492,12 +492,18 @@ def plan_ordered_motion(G: Graph, start: Iterable, goal: Iterable, method: str =
       names it), anything else is built the same way.  Schreier-Sims with
       Minkwitz words (at most ``group_robots`` robots) is only needed for
       orbits where no 3-cycle is found (exceptional groups such as Wilson's
-      theta_0).  With more than ``group_limit`` sets of free vertices only
-      loops are available that generate a subgroup (local loops, rotations
-      of cycles, the loops closing in a ball of ``group_limit``
-      configurations): a motion found is correct, but if they fail the
-      answer is "undecided" (see :func:`braidlang.loop_group._loop_word`
-      for when that can happen), after a BFS of at most ``search_limit`` ordered states.
+      theta_0).  With more than ``group_limit`` sets of free vertices the
+      generators of the free vertices' own braid group B_m(G) (the engine;
+      a hole crossing an edge is a robot crossing it the other way) still
+      generate all loops at the goal set, so the decision stays exact up to
+      1.2e7 sets of free vertices on 2000 vertices
+      (:data:`braidlang.loop_group.HOLE_LIMIT`).  Beyond that only loops
+      generating a subgroup are available (local loops, rotations of cycles,
+      the loops closing in a ball of ``group_limit`` configurations) and the
+      exact orbits of one followed robot: a motion found is correct, but if
+      they fail the answer is "undecided" (see
+      :func:`braidlang.loop_group._loop_word` for exactly when), after a BFS
+      of at most ``search_limit`` ordered states.
 
     ``ordered_lower_bound`` (the sum of d(start[i], goal[i])) is what the
     moves are measured against; only the exhaustive search is optimal.
