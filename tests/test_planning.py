@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings, strategies as st
 
+import braidlang.engine  # noqa: F401  (raises the recursion limit on import: before hypothesis runs)
 from braidlang.blockcut import articulation_points, simple_adjacency
 from braidlang.families import (complete_graph, cycle, grid, path_graph, petersen, random_tree,
                                 star, theta, wheel)
@@ -1064,3 +1065,29 @@ def test_one_free_vertex_parity_on_a_big_bipartite_grid():
     kind, w = P._loop_word(net, np.arange(N), C, even, 100, exact_cells=0)
     assert kind == "word"
     assert list(Motion(G, C, w, ordered=True, check=True).end_idx) == even
+
+
+@settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.integers(0, 10 ** 6), st.sampled_from(["tree", "sparse", "dense"]), st.integers(1, 3))
+def test_hole_decision_agrees_with_schreier_sims(seed, kind, m):
+    """Hypothesis: forced onto the holes' braid group (limit=1, no arrays),
+    the decision on random connected graphs of 8-14 vertices answers exactly
+    as Schreier-Sims membership in the group of all loops, with valid words."""
+    from braidlang import loop_group as P
+    rng = random.Random(seed)
+    nv = rng.randint(8, 14)
+    if kind == "tree":
+        G = random_tree(nv - 1, seed=seed)
+    else:
+        es = [(str(rng.randrange(i)), str(i)) for i in range(1, nv)]
+        es += [tuple(map(str, rng.sample(range(nv), 2))) for _ in range(nv // 4 if kind == "sparse" else nv)]
+        G = Graph.from_edges([str(i) for i in range(nv)], es)
+    N = G.num_vertices
+    S, T = rng.sample(range(N), N - m), rng.sample(range(N), N - m)
+    net = P._net(G)
+    exact = P._group_word(net, np.arange(N), S, T, 10 ** 6)
+    kind_, val = P._loop_word(net, np.arange(N), S, T, 1, exact_cells=0)
+    assert kind_ in ("word", "no")
+    assert (kind_ == "word") == (exact is not None)
+    if kind_ == "word":
+        assert tuple(Motion(G, S, val, ordered=True, check=True).end_idx) == tuple(T)
