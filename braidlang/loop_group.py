@@ -1524,7 +1524,8 @@ def _tagged_orbits(net: _Net, Vc: np.ndarray, C: Sequence[int], max_cells: int =
 # 0.4 s, 30 x 30 grid 2.6 s (850 MB), 1000-vertex sparse graph 1.8 s (650 MB),
 # 2000-vertex sparse 10 s (2.7 GB; memory grows like N^2, so the vertex cap);
 # m = 3: 14 x 14 grid 2.2 s, 300-vertex tree 3.8 s (900 MB), 20 x 20 grid 21 s
-# (700 MB); beyond: 600-vertex tree, m = 3 (36e6 sets) 6 GB.
+# (700 MB), 400-vertex tree 7.9 s (1.9 GB), 400-vertex sparse graph (l = 600,
+# 1.06e7 sets, the worst inside) 27 s (4.6 GB); beyond: 600-vertex tree (36e6) 6 GB.
 HOLE_LIMIT = 12 * 10 ** 6
 HOLE_VERTICES = 2000
 HOLE_FIRST = 2 * 10 ** 6
