@@ -408,6 +408,42 @@ def _is_path(engine: "Engine", vset: frozenset, eset: frozenset) -> bool:
     return True  # connected with |E| = |V| - 1 and degrees <= 2
 
 
+def _bfs_tree(engine, root: int, eset) -> tuple[dict[int, int], set[int]]:
+    """The BFS spanning tree of the edges ``eset`` from ``root`` (edges in the
+    engine's rank order): vertex -> signed letter from its parent (0 at the
+    root), and the tree's edges.  One robot on a graph (unordered or ordered)
+    is free on the edges outside it."""
+    g = engine.graph
+    rank = engine.rank
+    parent: dict[int, int] = {root: 0}
+    q = deque([root])
+    tree: set[int] = set()
+    while q:
+        i = q.popleft()
+        for f in sorted(g.incident[i], key=rank.__getitem__):
+            if f not in eset or f in tree:
+                continue
+            j = g.other_end(f, i)
+            if j not in parent:
+                parent[j] = (f + 1) if g.ends[f][0] == i else -(f + 1)
+                tree.add(f)
+                q.append(j)
+    return parent, tree
+
+
+def _tree_path(graph, parent: dict[int, int], memo: dict, w: int) -> Word:
+    """The letters from the root of a :func:`_bfs_tree` to w (memoized)."""
+    p = memo.get(w)
+    if p is None:
+        L = parent[w]
+        if L == 0:
+            p = ()
+        else:
+            p = _tree_path(graph, parent, memo, graph.ends[abs(L) - 1][0 if L > 0 else 1]) + (L,)
+        memo[w] = p
+    return p
+
+
 class GraphSub(Sub):
     """One robot: ``UD(H, 1) = H``, free on the edges outside a BFS tree."""
 
@@ -419,21 +455,8 @@ class GraphSub(Sub):
         g = engine.graph
         root = min(vset)
         self.base = (root,)
-        parent: dict[int, int] = {root: 0}  # vertex -> letter from its parent
-        q = deque([root])
-        tree = set()
         rank = engine.rank
-        while q:
-            i = q.popleft()
-            for f in sorted(g.incident[i], key=rank.__getitem__):
-                if f not in eset or f in tree:
-                    continue
-                j = g.other_end(f, i)
-                if j not in parent:
-                    parent[j] = (f + 1) if g.ends[f][0] == i else -(f + 1)
-                    tree.add(f)
-                    q.append(j)
-        self.parent = parent
+        self.parent, tree = _bfs_tree(engine, root, eset)
         self.gen_of_edge: dict[int, int] = {}
         for f in sorted(eset - tree, key=rank.__getitem__):
             a, b = g.ends[f]
@@ -443,17 +466,7 @@ class GraphSub(Sub):
                               if a != b else f"one robot runs around loop edge {f}")
 
     def path(self, x: Config) -> Word:
-        w = x[0]
-        p = self.pmemo.get(w)
-        if p is None:
-            L = self.parent[w]
-            if L == 0:
-                p = ()
-            else:
-                a = self.engine.graph.ends[abs(L) - 1][0 if L > 0 else 1]
-                p = self.path((a,)) + (L,)
-            self.pmemo[w] = p
-        return p
+        return _tree_path(self.engine.graph, self.parent, self.pmemo, x[0])
 
     def step(self, x: Config, L: int) -> Word:
         gi = self.gen_of_edge.get(abs(L) - 1)
@@ -1650,21 +1663,7 @@ class OSub:
         elif self.k == 1 and node.eset:
             self.kind = "graph"
             r = next(iter(node.R))
-            root = min(node.vset)
-            parent: dict[int, int] = {root: 0}
-            q = deque([root])
-            tree = set()
-            while q:
-                i = q.popleft()
-                for f in sorted(g.incident[i], key=engine.rank.__getitem__):
-                    if f not in node.eset or f in tree:
-                        continue
-                    j = g.other_end(f, i)
-                    if j not in parent:
-                        parent[j] = (f + 1) if g.ends[f][0] == i else -(f + 1)
-                        tree.add(f)
-                        q.append(j)
-            self.parent = parent
+            self.parent, tree = _bfs_tree(engine, min(node.vset), node.eset)
             self.gen_of_edge: dict[int, int] = {}
             for f in sorted(node.eset - tree, key=engine.rank.__getitem__):
                 a, b = g.ends[f]
@@ -1677,16 +1676,7 @@ class OSub:
 
     # --------------------------------------------------------- one robot
     def _gpath(self, w: int) -> Word:
-        p = self.pmemo.get(w)
-        if p is None:
-            L = self.parent[w]
-            if L == 0:
-                p = ()
-            else:
-                a = self.engine.graph.ends[abs(L) - 1][0 if L > 0 else 1]
-                p = self._gpath(a) + (L,)
-            self.pmemo[w] = p
-        return p
+        return _tree_path(self.engine.graph, self.parent, self.pmemo, w)
 
     # --------------------------------------------------------- the split
     def _split(self) -> None:
