@@ -38,6 +38,23 @@ class Step:
         return self.kind.replace("_", " ") + " " + " - ".join(self.args)
 
 
+def subdivision_names(k: int, pieces: int, taken: set[str]) -> list[str]:
+    """Names of the pieces - 1 new vertices cutting edge k: ``e{k}.1``, ...,
+    primed until unused; they are added to ``taken``.
+
+    >>> subdivision_names(3, 3, {"e3.1"})
+    ["e3.1'", 'e3.2']
+    """
+    out = []
+    for t in range(1, pieces):
+        name = f"e{k}.{t}"
+        while name in taken:
+            name += "'"
+        taken.add(name)
+        out.append(name)
+    return out
+
+
 class Graph:
     """An immutable multigraph with named vertices and indexed, directed edges.
 
@@ -375,15 +392,9 @@ class Graph:
         edges: list[tuple[str, str]] = []
         origin: list[int] = []
         for k, ((u, v), c) in enumerate(zip(self.edges, counts)):
-            chain = [u]
-            for t in range(1, c):
-                name = f"e{k}.{t}"
-                while name in taken:
-                    name += "'"
-                taken.add(name)
-                verts.append(name)
-                chain.append(name)
-            chain.append(v)
+            inner = subdivision_names(k, c, taken)
+            verts.extend(inner)
+            chain = [u, *inner, v]
             for a, b in zip(chain, chain[1:]):
                 edges.append((a, b))
                 origin.append(k)

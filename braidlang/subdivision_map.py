@@ -44,7 +44,7 @@ import re
 from bisect import bisect_left
 from typing import Iterable, Sequence
 
-from .graph import Graph, Step
+from .graph import Graph, Step, subdivision_names
 from .motion import Motion
 
 
@@ -448,15 +448,9 @@ def extended_subdivision(small: Graph, sub: Graph, graph: Graph, n: int) -> Grap
         origin = list(sub_origin)
         for k in new_e:
             u, v = graph.edges[k]
-            chain = [u]
-            for t in range(1, p):
-                name = f"e{k}.{t}"
-                while name in taken:
-                    name += "'"
-                taken.add(name)
-                verts.append(name)
-                chain.append(name)
-            chain.append(v)
+            inner = subdivision_names(k, p, taken)
+            verts.extend(inner)
+            chain = [u, *inner, v]
             edges.extend(zip(chain, chain[1:]))
             origin.extend([k] * p)
         H = Graph(verts, edges, (Step("from_edges", ()),), origin=origin, parent=graph)
