@@ -162,16 +162,9 @@ def track(motion: Motion) -> tuple[list[list[Letter]], tuple[int, ...]]:
     >>> track(Motion(path_graph(3), ["1", "3"], [1, 3]))   # edges 0: 1-2, 2: 3-4
     ([[1], [3]], (1, 3))
     """
-    g = motion.graph
     pos = list(motion.start_idx)
-    where = {v: i for i, v in enumerate(pos)}
     walks: list[list[Letter]] = [[] for _ in pos]
-    for x in motion.word:
-        u, v = g.ends[abs(x) - 1]
-        if x < 0:
-            u, v = v, u
-        r = where.pop(u)
-        where[v] = r
+    for x, (r, _, v, _) in zip(motion.word, motion.steps()):
         pos[r] = v
         walks[r].append(x)
     return walks, tuple(pos)
@@ -214,21 +207,11 @@ def passings(motion: Motion, robots: set[int]) -> Counter:
     (Counter({1: 3}), Counter())
     """
     g = motion.graph
-    ends = g.ends
     visits: dict[int, list[tuple[int, int, bool]]] = {}  # v -> (robot, edge, arriving?) in time order
     first_in: dict[tuple[int, int], int] = {}  # (robot, v) -> the edge of its first arrival at v
-    pos = list(motion.start_idx)
-    where = {v: i for i, v in enumerate(pos)}
-    for x in motion.word:
-        k = abs(x) - 1
-        u, v = ends[k]
-        if x < 0:
-            u, v = v, u
+    for r, u, v, k in motion.steps():
         if u == v:
             continue  # a loop edge takes nobody off the vertex
-        r = where.pop(u)
-        where[v] = r
-        pos[r] = v
         if r in robots:
             visits.setdefault(u, []).append((r, k, False))
             visits.setdefault(v, []).append((r, k, True))
