@@ -66,6 +66,15 @@ def chain_vector(signed_cells, column: list[int]) -> dict[int, int]:
     return r
 
 
+def _space(space_or_graph: ConfigurationSpace | Graph, n: int | None, ordered: bool) -> ConfigurationSpace:
+    """The configuration space given, or the one of a graph with n robots."""
+    if isinstance(space_or_graph, ConfigurationSpace):
+        return space_or_graph
+    if n is None:
+        raise ValueError("give the number of robots")
+    return ConfigurationSpace(space_or_graph, n, ordered)
+
+
 class FirstHomology:
     """``H_1`` of the component of ``base`` in ``UD(G, n)`` (``OD`` if ordered).
 
@@ -82,12 +91,7 @@ class FirstHomology:
 
     def __init__(self, space_or_graph: ConfigurationSpace | Graph, n: int | None = None,
                  ordered: bool = False, base: Iterable | None = None):
-        if isinstance(space_or_graph, ConfigurationSpace):
-            space = space_or_graph
-        else:
-            if n is None:
-                raise ValueError("give the number of robots")
-            space = ConfigurationSpace(space_or_graph, n, ordered)
+        space = _space(space_or_graph, n, ordered)
         self.space = space
         S = self.skeleton = space.two_skeleton(base)
         self.base = S.configs[0]
@@ -658,12 +662,7 @@ class MorseHomology:
     def __init__(self, space_or_graph: ConfigurationSpace | Graph, n: int | None = None,
                  ordered: bool = False, base: Iterable | None = None, tree: str = "bfs"):
         from .abelian import abelian_invariants
-        if isinstance(space_or_graph, ConfigurationSpace):
-            space = space_or_graph
-        else:
-            if n is None:
-                raise ValueError("give the number of robots")
-            space = ConfigurationSpace(space_or_graph, n, ordered)
+        space = _space(space_or_graph, n, ordered)
         self.space = space
         b = space.base_configuration() if base is None else space.normalize(base)
         X = self.complex = MorseComplex(space.graph, space.n, space.ordered, tree)
