@@ -70,6 +70,7 @@ from scipy.sparse.csgraph import breadth_first_order, connected_components, dijk
 
 from .blockcut import mask_adjacency
 from .graph import Graph
+from .words import free_reduce
 # this module builds on the unordered planner; planning imports it only inside
 # the ordered planner, so there is no cycle at import time
 from .planning import _Net, _matching, _net, _run_ordered, _slide_pairs
@@ -395,15 +396,8 @@ def _group_word(net: _Net, Vc: np.ndarray, S: Sequence[int], T: Sequence[int], l
         return None
     if not group.fill(group.pool):
         return "undecided"
-    out = W0 + group.word_of(target)
     # free reduction across the junction as well
-    red: list[int] = []
-    for x in out:
-        if red and red[-1] == -x:
-            red.pop()
-        else:
-            red.append(x)
-    return red
+    return free_reduce(W0 + group.word_of(target))
 
 
 # ---- the constructive decision: 3-cycles (issue 6)

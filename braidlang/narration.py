@@ -43,6 +43,7 @@ from .graph import Graph
 from .homotopy import Pile
 from .motion import Motion
 from .presentation import Generator
+from .words import free_reduce  # homotopy of a walk rel its ends: cancel x, -x
 
 LIMIT = 200  # characters of narration before the origin
 
@@ -50,21 +51,6 @@ Letter = int  # +-(edge index + 1), as in motion.py
 
 
 # ---------------------------------------------------------------- free words
-def free_reduce(word: Sequence[Letter]) -> list[Letter]:
-    """Cancel back-and-forth steps ``x, -x`` (homotopy of a walk rel its ends).
-
-    >>> free_reduce([1, 2, -2, 3, -3, -1, 4])
-    [4]
-    """
-    out: list[Letter] = []
-    for x in word:
-        if out and out[-1] == -x:
-            out.pop()
-        else:
-            out.append(x)
-    return out
-
-
 def cyclic_split(word: Sequence[Letter]) -> tuple[list[Letter], list[Letter]]:
     """``(tail, core)`` with a reduced closed word = tail + core + tail^-1 and
     core cyclically reduced.
