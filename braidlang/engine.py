@@ -497,6 +497,18 @@ class _Space:
         self.goff = 0
         self.index = -1
 
+    @classmethod
+    def over(cls, dist, make) -> "_Space":
+        """The space of a distribution: one factor ``make(ci, t)`` per
+        component ci that ``dist`` gives robots (t: their number, or their
+        set for ordered robots)."""
+        factors, fcomp = [], []
+        for ci, t in enumerate(dist):
+            if t:
+                factors.append(make(ci, t))
+                fcomp.append(ci)
+        return cls(dist, factors, fcomp)
+
 
 # generators of a generators-only edge space longer than this are walked in
 # normal form in the cylinder relators (see SplitSub.__init__)
@@ -539,19 +551,12 @@ class SplitSub(Sub):
             left -= t
         root = tuple(root)
         spaces: dict[tuple, _Space] = {}
+        # the root space's factor is taken raw: its generators are this sub's
+        # first generators unchanged, so steps pass through
+        rget = engine.rsub if gens_only else engine.sub
         for d in dists:
-            factors, fcomp = [], []
-            for ci, t in enumerate(d):
-                if t:
-                    # the root space's factor is taken raw: its generators are this
-                    # sub's first generators unchanged, so steps pass through
-                    if d == root and t == k:
-                        get = engine.rsub if gens_only else engine.sub
-                    else:
-                        get = engine.fsub
-                    factors.append(get(comps[ci][0], comps[ci][1], t))
-                    fcomp.append(ci)
-            spaces[d] = _Space(d, factors, fcomp)
+            get = rget if d == root and k in d else engine.fsub
+            spaces[d] = _Space.over(d, lambda ci, t: get(comps[ci][0], comps[ci][1], t))
         # edge spaces: distributions of k-1 robots over the components of H - Nbhd(e)
         near = set(g.incident[u]) | set(g.incident[v])
         ycomps = engine.components(vset - {u, v}, frozenset(f for f in eset if f not in near))
@@ -566,12 +571,7 @@ class SplitSub(Sub):
         yget = (lambda vs_, es_, t: engine.bsub(vs_, es_, t)) if gens_only else \
             (lambda vs_, es_, t: engine.ysub(vs_, es_, t, vset, eset))
         for d in ydists:
-            factors, fcomp = [], []
-            for ci, t in enumerate(d):
-                if t:
-                    factors.append(yget(ycomps[ci][0], ycomps[ci][1], t))
-                    fcomp.append(ci)
-            ys.append(_Space(d, factors, fcomp))
+            ys.append(_Space.over(d, lambda ci, t: yget(ycomps[ci][0], ycomps[ci][1], t)))
         # graph of components: Y_b joins the space of c_b + u to that of c_b + v
         ends_of = []
         adj: dict[tuple, list[int]] = {d: [] for d in spaces}
@@ -1688,23 +1688,13 @@ class OSub:
         self.X: dict[int, _Space] = {}
         for i in xs:
             a, cs = N.Xs[i]
-            factors, fcomp = [], []
-            for ci, (s, c) in enumerate(zip(a, cs)):
-                if s:
-                    factors.append(E.ofsub(N.comps[ci][0], N.comps[ci][1], s, c))
-                    fcomp.append(ci)
-            X = _Space(a, factors, fcomp)
+            X = _Space.over(a, lambda ci, s: E.ofsub(N.comps[ci][0], N.comps[ci][1], s, cs[ci]))
             X.base = N.X_base[i]
             self.X[i] = X
         self.Y: dict[int, _Space] = {}
         for b in ys:
             i, a, cs = N.Ys[b]
-            factors, fcomp = [], []
-            for ci, (s, c) in enumerate(zip(a, cs)):
-                if s:
-                    factors.append(E.ofsub(N.ycomps[ci][0], N.ycomps[ci][1], s, c))
-                    fcomp.append(ci)
-            Y = _Space(a, factors, fcomp)
+            Y = _Space.over(a, lambda ci, s: E.ofsub(N.ycomps[ci][0], N.ycomps[ci][1], s, cs[ci]))
             Y.base = N.Y_base[b]
             self.Y[b] = Y
         # spanning tree of the graph of components, from the first vertex space
