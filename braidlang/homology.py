@@ -607,12 +607,7 @@ class MorseComplex:
             else:
                 acc: dict[int, int] = {}
                 for c, sg in parts:
-                    for j, x in memo[c].items():
-                        y = acc.get(j, 0) + sg * x
-                        if y:
-                            acc[j] = y
-                        else:
-                            del acc[j]
+                    _add_into(acc, sg, memo[c])
                 memo[f] = acc if acc else _ZERO
             stack.pop()
         return memo[cell]
@@ -635,16 +630,21 @@ class MorseComplex:
         c = config
         for x in word:
             cell, s, c = self.step_cell(c, x)
-            for j, a in self.flow1(cell).items():
-                v = acc.get(j, 0) + s * a
-                if v:
-                    acc[j] = v
-                else:
-                    del acc[j]
+            _add_into(acc, s, self.flow1(cell))
         return acc
 
 
 _ZERO: dict[int, int] = {}
+
+
+def _add_into(acc: dict[int, int], s: int, vec: dict[int, int]) -> None:
+    """acc += s * vec for sparse integer vectors, dropping zeros."""
+    for j, a in vec.items():
+        v = acc.get(j, 0) + s * a
+        if v:
+            acc[j] = v
+        else:
+            del acc[j]
 
 
 class MorseHomology:
@@ -702,12 +702,7 @@ class MorseHomology:
             squares += 1
             acc: dict[int, int] = {}
             for f, s in X.boundary(sq):
-                for j, a in X.flow1(f).items():
-                    v = acc.get(j, 0) + s * a
-                    if v:
-                        acc[j] = v
-                    else:
-                        del acc[j]
+                _add_into(acc, s, X.flow1(f))
             r = self._coords(acc)
             if r:
                 rows.append(r)
