@@ -287,6 +287,47 @@ class _LoopGroup:
         return out
 
 
+def _free_set_bfs(net: _Net, Vc: np.ndarray, C: Sequence[int], limit: int | None = None):
+    """BFS of the unordered configuration graph of the component Vc from C,
+    configurations as sorted tuples of free vertices (holes).  Returns
+    ``(states, parent, mover, steps)``: ``parent[X]`` the state it was reached
+    from (-1 for C), ``mover[X] = (u, h)`` that step (the robot at u goes to
+    the free h), and ``steps`` every non-tree step once, as ``(X, u, h, Y)``
+    from X to the earlier state Y: one Schreier generator each.  With
+    ``limit`` no state beyond the first ``limit`` is made (a ball around C)."""
+    Vset = set(int(v) for v in Vc)
+    holes0 = tuple(sorted(Vset - set(int(c) for c in C)))
+    A = net.A
+    nbrs = {v: A.indices[A.indptr[v]:A.indptr[v + 1]].tolist() for v in Vset}
+    index = {holes0: 0}
+    states = [holes0]
+    parent, mover = [-1], [(-1, -1)]
+    steps: list[tuple[int, int, int, int]] = []
+    total = comb(len(Vset), len(holes0))
+    with progress("unordered configurations", total=min(limit, total) if limit else total) as bar:
+        i = 0
+        while i < len(states):
+            H = states[i]
+            for h in H:
+                for u in nbrs[h]:
+                    if u in H:
+                        continue
+                    Hn = tuple(sorted([x for x in H if x != h] + [u]))
+                    j = index.get(Hn)
+                    if j is None:
+                        if limit is not None and len(states) >= limit:
+                            continue  # partial: the ball is full
+                        index[Hn] = len(states)
+                        states.append(Hn)
+                        parent.append(i)
+                        mover.append((u, h))
+                    elif j < i and not (parent[i] == j and mover[i] == (h, u)):
+                        steps.append((i, u, h, j))  # each once: the tree step into j is from a smaller i
+            i += 1
+            bar.advance()
+    return states, parent, mover, steps
+
+
 def _goal_loop_group(net: _Net, Vc: np.ndarray, C: Sequence[int], limit: int, chain: bool = True,
                      partial: bool = False):
     """The group of all loops at the unordered configuration C (a set of
@@ -300,56 +341,31 @@ def _goal_loop_group(net: _Net, Vc: np.ndarray, C: Sequence[int], limit: int, ch
     ``limit`` configurations (a ball around C) and the loops closing inside
     it are collected: they generate a subgroup of the group of loops."""
     k = len(C)
-    Vset = set(int(v) for v in Vc)
-    holes0 = tuple(sorted(Vset - set(C)))
-    m = len(holes0)
+    m = len(Vc) - len(C)
     if comb(len(Vc), m) > limit and not partial:
         return None
-    A = net.A
-    nbrs = {v: A.indices[A.indptr[v]:A.indptr[v + 1]].tolist() for v in Vset}
-    index = {holes0: 0}
-    states = [holes0]
-    parent = [(-1, 0)]  # (state, letter from it)
+    _, parent, mover, pending = _free_set_bfs(net, Vc, C, limit)
+    letter = [0] + [net.letters[u * net.N + h] for u, h in mover[1:]]
     track = [tuple(C)]  # track[X][j]: the vertex of the robot that started at C[j]
+    last, where = -1, {}
+    for X in range(1, len(parent)):
+        if parent[X] != last:  # a state's children are consecutive: one map per parent
+            last = parent[X]
+            where = {v: s for s, v in enumerate(track[last])}
+        u, h = mover[X]
+        t = list(track[last])
+        t[where[u]] = h
+        track.append(tuple(t))
     group = _LoopGroup(k)
 
     def tree_word(X: int) -> list[int]:
         out = []
         while X:
-            X, x = parent[X][0], parent[X][1]
-            out.append(x)
+            out.append(letter[X])
+            X = parent[X]
         out.reverse()
         return out
 
-    pending = []  # non-tree steps: (X, u, h, Y)
-    with progress("unordered configurations", total=min(limit, comb(len(Vc), m))) as bar:
-        i = 0
-        while i < len(states):
-            H = states[i]
-            tr = track[i]
-            where = None
-            for h in H:
-                for u in nbrs[h]:
-                    if u in H:
-                        continue
-                    Hn = tuple(sorted([x for x in H if x != h] + [u]))
-                    j = index.get(Hn)
-                    if j is None:
-                        if len(states) >= limit:
-                            continue  # partial: the ball is full
-                        if where is None:
-                            where = {v: s for s, v in enumerate(tr)}
-                        t = list(tr)
-                        t[where[u]] = h
-                        index[Hn] = len(states)
-                        states.append(Hn)
-                        parent.append((i, net.letters[u * net.N + h]))
-                        track.append(tuple(t))
-                    elif j < i:  # each step once (the tree step into j is from a smaller i)
-                        if parent[i][0] != j or parent[i][1] != net.letters[h * net.N + u]:
-                            pending.append((i, u, h, j))
-            i += 1
-            bar.advance()
     pool = []
     with progress("loops at the goal", total=len(pending)) as bar:
         for X, u, h, Y in pending:
@@ -1232,36 +1248,11 @@ class _ExactLoops:
     def __init__(self, net: _Net, Vc: np.ndarray, C: Sequence[int]):
         self.net = net
         self.k = k = len(C)
-        Vset = set(int(v) for v in Vc)
-        holes0 = tuple(sorted(Vset - set(C)))
-        A = net.A
-        nbrs = {v: A.indices[A.indptr[v]:A.indptr[v + 1]].tolist() for v in Vset}
-        index = {holes0: 0}
-        states = [holes0]
-        parent, mover = [-1], [(-1, -1)]  # mover: the robot goes from u to h
-        px, pu, ph, py = [], [], [], []
-        with progress("unordered configurations", total=comb(len(Vc), len(holes0))) as bar:
-            i = 0
-            while i < len(states):
-                H = states[i]
-                for h in H:
-                    for u in nbrs[h]:
-                        if u in H:
-                            continue
-                        Hn = tuple(sorted([x for x in H if x != h] + [u]))
-                        j = index.get(Hn)
-                        if j is None:
-                            index[Hn] = len(states)
-                            states.append(Hn)
-                            parent.append(i)
-                            mover.append((u, h))
-                        elif j < i and not (parent[i] == j and mover[i] == (h, u)):
-                            px.append(i)
-                            pu.append(u)
-                            ph.append(h)
-                            py.append(j)
-                i += 1
-                bar.advance()
+        states, parent, mover, steps = _free_set_bfs(net, Vc, C)
+        px = [X for X, _, _, _ in steps]
+        pu = [u for _, u, _, _ in steps]
+        ph = [h for _, _, h, _ in steps]
+        py = [Y for _, _, _, Y in steps]
         nS = len(states)
         pos = np.empty((nS, k), dtype=np.int32)
         inv = np.full((nS, net.N), -1, dtype=np.int32)
