@@ -183,8 +183,14 @@ def passings(motion: Motion, robots: set[int]) -> Counter:
     when the loop between them exchanges the two robots).  A passing left in
     it is a robot going through v from one side to another while the other
     robot is on a third side (so v has degree >= 3); v is counted only if such
-    a passing also happened literally: one robot arrived along an edge and
-    left along another while the other was away on a third side.
+    a passing also happened literally: one robot arrived at v along an edge
+    and, later in the same visit, left along another while the other was away
+    on a third side.  A detour -- leaving v along an edge and coming back along
+    that same edge before the other robot comes to v or leaves it -- does not
+    end a visit: its side pairs cancel in the path, and the other robot keeps
+    one side all the visit long (on a tree it is a trip into one arm and back,
+    maybe up to the other robot waiting in it).  Coming back along another
+    edge, round a cycle, changes side and ends the visit.
 
     >>> from braidlang.families import star
     >>> T = star(3)                      # edges 0: 1-v, 1: v-2, 2: v-3
@@ -224,8 +230,9 @@ def passings(motion: Motion, robots: set[int]) -> Counter:
                     continue
                 state = {r: side0[r], y: side0[y]}
                 path = [tuple(sorted(state.values()))]  # reduced
-                direct = False  # whether a passing happened as one arrival and departure
-                came = None  # the edge the robot now at v arrived by
+                direct = False  # whether a passing happened literally (one visit, detours contracted)
+                came: dict[int, set[int]] = {r: set(), y: set()}  # arrival edges of its visit
+                out: dict[int, int | None] = {r: None, y: None}  # the edge of its detour from v
 
                 def go(z: int, side: int) -> None:
                     state[z] = side
@@ -237,14 +244,20 @@ def passings(motion: Motion, robots: set[int]) -> Counter:
 
                 for i in heapq.merge(mine[r], mine.get(y, ())):
                     z, e, arriving = seq[i]
+                    o = y if z == r else r
+                    out[o] = None  # the other robot's trip away from v is no detour: z moved meanwhile
                     if arriving:
                         if state[z] != e:
                             go(z, e)  # it went round off v to the side it now arrives by
-                        came = e
+                        # back along the edge it left by, the other robot still where it was:
+                        # the same visit goes on (the side pairs of the detour cancel)
+                        came[z] = (came[z] | {e}) if out[z] == e else {e}
+                        out[z] = None
                     else:
-                        o = state[y if z == r else r]
-                        direct = direct or (came not in (None, e) and o not in (came, e, AT))
-                        came = None
+                        far = state[o]
+                        direct = direct or (far not in (e, AT)
+                                            and any(a not in (e, far) for a in came[z]))
+                        out[z] = e
                     go(z, AT if arriving else e)
                 if not direct:
                     continue

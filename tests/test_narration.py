@@ -6,7 +6,7 @@ import re
 from collections import Counter
 
 import pytest
-from hypothesis import HealthCheck, given, settings, strategies as st
+from hypothesis import HealthCheck, example, given, settings, strategies as st
 from sympy.combinatorics.free_groups import free_group
 
 from braidlang.families import (complete_bipartite_graph, complete_graph, cycle, grid,
@@ -15,7 +15,7 @@ from braidlang.graph import Graph
 from braidlang.homotopy import is_null_homotopic
 from braidlang.motion import Motion
 from braidlang.narration import (LIMIT, analyse, cyclic_split, free_reduce, narrate,
-                                 narrate_generator, primitive_root, provenance)
+                                 narrate_generator, passings, primitive_root, provenance)
 from braidlang.planning import plan_motion
 
 
@@ -74,9 +74,15 @@ def permutation(m: Motion) -> dict[str, str]:
 
 
 def passing_happened(m: Motion, robots: set[int], v: str) -> bool:
-    """Some robot of ``robots`` arrives at v along an edge and leaves along
-    another while a second one is away from v (and, if it has been at v, left
-    it along a third edge)."""
+    """Some robot r of ``robots`` passes through v: it arrives at v along an
+    edge a and, later in the same visit, leaves along another edge b, while a
+    second robot y is away from v on a third side: that of the edge y last
+    left v by or, before its first visit, of the edge it first arrives by
+    (unknown, so accepted, for a robot that never comes to v).  A detour of r
+    -- leaving v along an edge and coming back along that same edge before y
+    comes to v or leaves it -- does not end the visit (on a tree: a trip into
+    one arm and back, maybe up to y waiting in it); coming back along another
+    edge (round a cycle) does."""
     timeline = []  # (robot, from, to, edge), loop-edge steps left out
     cfgs, edges = m.configs, m.edges
     pos = list(cfgs[0])
@@ -96,19 +102,26 @@ def passing_happened(m: Motion, robots: set[int], v: str) -> bool:
             r = pos.index(frm)
         pos[r] = to
         timeline.append((r, frm, to, k))
-    at = {r: x for r, x in enumerate(cfgs[0])}
-    last_left = {}   # robot -> edge it last left v by
-    came_in = {}     # robot -> edge it arrived at v by
-    for r, frm, to, k in timeline:
-        if frm == v:
-            a = came_in.pop(r, None)
-            if r in robots and a is not None and a != k:
-                if any(y != r and at[y] != v and last_left.get(y) not in (a, k) for y in robots):
-                    return True
-            last_left[r] = k
+    first_in = {}  # robot -> the edge it first arrives at v by
+    for r, _, to, k in timeline:
         if to == v:
-            came_in[r] = k
-        at[r] = to
+            first_in.setdefault(r, k)
+    for r in robots:
+        for y in robots - {r}:
+            y_at, y_side = cfgs[0][y] == v, first_in.get(y)  # y at v; the side of v y is on
+            arrived: set[int] = set()  # the edges r arrived at v by in its present visit
+            detour = None  # the edge r left v by, while its coming back along it is a detour
+            for z, frm, to, k in timeline:
+                if z == y and v in (frm, to):
+                    y_at, y_side = to == v, (k if frm == v else y_side)
+                    detour = None
+                elif z == r and frm == v:
+                    if not y_at and any(a != k and y_side not in (a, k) for a in arrived):
+                        return True
+                    detour = k
+                elif z == r and to == v:
+                    arrived = (arrived | {k}) if detour == k else {k}
+                    detour = None
     return False
 
 
@@ -356,6 +369,29 @@ def test_swap_at_the_centre_of_a_star_three_robots():
     assert N.passing == [[S.index("v")]] and N.still == [m.start_idx.index(S.index("1"))]
 
 
+def test_a_detour_into_the_waiting_robots_arm_keeps_the_passing():
+    # neither robot goes through v in one visit: each steps into the arm the other
+    # waits in and back on its way, so only the contracted visits are passings
+    S = star(3).subdivide(2)  # 1 - e0.1 - v - e1.1 - 2, v - e2.1 - 3; edges 1, 2, 4 at v
+    A, B = 0, 1  # A starts at v, B at e0.1 (robots numbered by the start configuration)
+    m = Motion.from_configs(S, [["v", "e0.1"], ["e1.1", "e0.1"], ["2", "e0.1"],    # A into arm 2
+                                ["2", "v"], ["2", "e1.1"], ["2", "v"],          # B up to A, back
+                                ["2", "e2.1"], ["2", "3"],                      # B into arm 3
+                                ["e1.1", "3"], ["v", "3"], ["e2.1", "3"], ["v", "3"],  # A up to B, back
+                                ["e0.1", "3"], ["e0.1", "e2.1"], ["e0.1", "v"]])       # A to arm 1, B to v
+    assert [S.vertices[v] for v in m.start_idx] == ["v", "e0.1"]
+    # B from edge 1 to edge 4 while A is beyond edge 2; A from edge 2 to edge 1 while B is beyond 4
+    assert passings(m, {A, B}) == Counter({S.index("v"): 2})
+    text = narrate(m)
+    assert text == "the robots at v and e0.1 exchange places, passing at v"
+    check_complete(m, text)
+    # the same detour with nobody passing: B goes up to A and back to where it came from
+    d = Motion.from_configs(S, [["2", "e0.1"], ["2", "v"], ["2", "e1.1"], ["2", "v"], ["2", "e0.1"]])
+    assert passings(d, {0, 1}) == Counter() and passings(d * d, {0, 1}) == Counter()
+    assert narrate(d) == "the robot at e0.1 steps aside and returns; the other robot stays at 2; " \
+                         "the loop is null-homotopic"
+
+
 def test_conjugated_swap_keeps_its_junction():
     # a tree with two junctions: the swap happens at v, the conjugating path passes at w and back
     H = Graph.from_edges(["a", "v", "b", "c", "w", "d", "f"],
@@ -546,6 +582,7 @@ def test_summarised_sentences_stay_short_and_true(m):
 @settings(max_examples=80, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.integers(5, 12), st.integers(0, 10 ** 6), st.integers(2, 5), st.integers(0, 60),
        st.integers(0, 10 ** 6))
+@example(5, 103, 2, 20, 292)  # the passing robot steps into the arm the other waits in, and back
 def test_exchanges_on_trees_name_their_junction(k, seed, n, steps, seed2):
     # on a tree robots can only exchange by passing at a vertex of degree >= 3
     G = random_tree(k, seed)
