@@ -20,7 +20,6 @@ Crisp, Godelle and Wiest: time O(sum of step degrees), near-linear in the word.
 """
 from __future__ import annotations
 
-from collections import deque
 from typing import Sequence
 
 from .graph import Graph
@@ -112,17 +111,24 @@ class Pile:
     def normal_form(self) -> tuple[int, ...]:
         """The Cartier-Foata normal form: layers of pairwise commuting letters,
         each layer sorted by edge index."""
-        cols = [deque(c) for c in self.stacks]
+        stacks, nbrs, neighbours = self.stacks, self._nbrs, self.neighbours
+        top = [0] * len(stacks)  # the next entry of each column
         out: list[int] = []
-        remaining = self.size
-        while remaining:
-            layer = [k for k, c in enumerate(cols) if c and c[0] != 0]
+        # only the columns a layer pops from can start the next one (an untouched
+        # column keeps its marker on top): rescanning every edge per layer made
+        # this O(layers x |E|) (grid 6x8 + a hanging edge, n = 2: 123 words of
+        # 4088 letters on 84 edges, 7.3 -> 5.5 ms with their piles)
+        layer = [k for k, c in enumerate(stacks) if c and c[0] != 0]
+        while layer:
+            touched = set(layer)
             for k in layer:
-                s = cols[k].popleft()
-                out.append((k + 1) * s)
-                for j in self.neighbours(k):
-                    cols[j].popleft()  # a marker of this letter or an equivalent one
-            remaining -= len(layer)
+                out.append((k + 1) * stacks[k][top[k]])
+                top[k] += 1
+                nb = nbrs[k]
+                for j in (nb if nb is not None else neighbours(k)):
+                    top[j] += 1  # a marker of this letter or an equivalent one
+                    touched.add(j)
+            layer = sorted(k for k in touched if top[k] < len(stacks[k]) and stacks[k][top[k]] != 0)
         return tuple(out)
 
 

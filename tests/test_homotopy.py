@@ -69,13 +69,18 @@ def test_not_a_loop_is_an_error():
         are_homotopic(Motion(T, ["1", "2"], [1]), Motion(T, ["1", "2"], []))
 
 
+def graph_and_word(nv: int, extra: int, raw: list[int], seed: int):
+    """A random multigraph and the letters ``raw`` folded onto its edges."""
+    G = random_multigraph(nv, nv - 1 + extra, seed=seed)
+    m = G.num_edges
+    return G, [(abs(x) - 1) % m + 1 if x > 0 else -((abs(x) - 1) % m + 1) for x in raw]
+
+
 @settings(max_examples=200, deadline=None)
 @given(st.integers(2, 7), st.integers(0, 5), st.lists(st.integers(-12, 12).filter(bool), max_size=14),
        st.integers(0, 10**6))
 def test_pile_agrees_with_naive_reduction(nv, extra, raw, seed):
-    G = random_multigraph(nv, nv - 1 + extra, seed=seed)
-    m = G.num_edges
-    word = [(abs(x) - 1) % m + 1 if x > 0 else -((abs(x) - 1) % m + 1) for x in raw]
+    G, word = graph_and_word(nv, extra, raw, seed)
     pile = Pile(G).extend(word)
     assert pile.is_empty() == (naive_reduce(G, word) == [])
     assert pile.size == len(naive_reduce(G, word))
@@ -83,6 +88,28 @@ def test_pile_agrees_with_naive_reduction(nv, extra, raw, seed):
     nf = normal_form(G, word)
     assert Pile(G).extend(list(word) + [-x for x in reversed(nf)]).is_empty()
     assert normal_form(G, nf) == nf
+
+
+@settings(max_examples=150, deadline=None)
+@given(st.integers(2, 9), st.integers(0, 8), st.lists(st.integers(-20, 20).filter(bool), max_size=60),
+       st.integers(0, 10**6))
+def test_normal_form_is_the_cartier_foata_form(nv, extra, raw, seed):
+    # characterised without the pile: the same element, of geodesic length, cut
+    # into layers of pairwise commuting letters sorted by edge, each letter after
+    # the first layer failing to commute with some letter of the layer before
+    G, word = graph_and_word(nv, extra, raw, seed)
+    nf = normal_form(G, word)
+    assert len(nf) == len(naive_reduce(G, word))
+    assert Pile(G).extend(list(word) + [-x for x in reversed(nf)]).is_empty()
+    layers: list[list[int]] = []
+    for x in nf:
+        cur = layers[-1] if layers else None
+        if cur and abs(x) > abs(cur[-1]) and all(commute(G, x, y) for y in cur):
+            cur.append(x)
+        else:
+            layers.append([x])
+    for before, layer in zip(layers, layers[1:]):
+        assert all(any(not commute(G, x, y) for y in before) for x in layer)
 
 
 @settings(max_examples=100, deadline=None)
