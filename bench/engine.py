@@ -6,6 +6,8 @@
     python bench/engine.py big        # B_2 of graphs with ~300 edges
     python bench/engine.py incremental      # one more edge, reusing the memo (the three README cases)
     python bench/engine.py incremental-big  # and K6, grids 4x5 / 5x6, wheel8, a 40-edge random graph
+    python bench/engine.py incremental-hanging  # a hanging edge instead of a cycle-closing one
+    python bench/engine.py incremental-sizes    # both kinds on grids 3x4 .. 7x8, n = 3
     python bench/engine.py pure       # P_n(G) by the ordered engine next to the reference
 
 Columns: time of braid_group (motions included), generators/relators as the
@@ -121,38 +123,69 @@ INCREMENTAL_BIG = [
     ("random 25/40", lambda: random_multigraph(25, 40, seed=3, loops=False, multiple=False), 3, None),
     ("random 25/40", lambda: random_multigraph(25, 40, seed=3, loops=False, multiple=False), 4, None),
 ]
+# a hanging edge (one new vertex): the step's vertex spaces include UD(G, n - 1)
+# with a robot at the new leaf, and its edge spaces UD(G - v, n - 1): neither is
+# part of B_n(G) or its memo (pro:AddHangingEdgeUnordered)
+INCREMENTAL_HANGING = [
+    ("K5 sub3", lambda: complete_graph(5).subdivide(3), 3, ("1", "new")),
+    ("grid4x5", lambda: grid(4, 5), 3, ("2,2", "new")),
+    ("grid6x8", lambda: grid(6, 8), 2, ("3,3", "new")),
+    ("wheel6 sub2", lambda: wheel(6).subdivide(2), 4, ("h", "new")),
+]
 
 
-def incremental(big: bool = False, reps: int = 3) -> None:
+def incremental(big: bool = False, reps: int = 3, hanging: bool = False) -> None:
     """braid_group(G.add_edge(...)) right after braid_group(G) (the engine of G
     is extended and its memo reused) against braid_group of the same graph
     after clear_cache(); CPU time, the best of ``reps`` runs of each.  "engine"
     is the part spent in the engine (the rest: motions of the generators and
-    the Presentation, in groups.py / motion.py / presentation.py)."""
+    the Presentation, in groups.py / motion.py / presentation.py).
+
+    "new subproblems" is the part of the engine's time spent building the
+    subproblems the memo did not have: the new edge's edge spaces
+    UD(G - Nbhd(e), n - 1) and, for a hanging edge, UD(G, n - 1) with a robot
+    at the new leaf (what is left of "engine" is the top step itself: its
+    graph of components and the cylinder walks)."""
     from braidlang import groups
     print("== incremental: one more edge, reusing the memo, against from scratch (best of "
           f"{reps}, CPU time)")
     spent = {}
     top = groups._top
+    new = engine.Engine._new
+    depth = [0]
 
     def timed_top(*a, **k):
+        spent["new"] = 0.0
         r, spent["engine"] = clock(top, *a, **k)
         return r
 
+    def timed_new(self, *a, **k):  # the subproblems right below the top one
+        depth[0] += 1
+        try:
+            if depth[0] != 2:
+                return new(self, *a, **k)
+            r, t = clock(new, self, *a, **k)
+            spent["new"] += t
+            return r
+        finally:
+            depth[0] -= 1
+
     groups._top = timed_top
+    engine.Engine._new = timed_new
     try:
-        for name, make, n, extra in INCREMENTAL + (INCREMENTAL_BIG if big else []):
+        cases = INCREMENTAL_HANGING if hanging else INCREMENTAL + (INCREMENTAL_BIG if big else [])
+        for name, make, n, extra in cases:
             G = make()
             if extra is None:  # the first and the last vertex
                 extra = (G.vertices[0], G.vertices[-1])
-            G2 = G.add_edge(*extra)
-            tinc = teng = tnew = tsame = float("inf")
+            G2 = G.add_hanging_edge(*extra) if hanging else G.add_edge(*extra)
+            tinc = teng = tsub = tnew = tsame = float("inf")
             for _ in range(reps):
                 engine.clear_cache()
                 braid_group(G, n, discrete=True)
                 B1, t = clock(braid_group, G2, n, discrete=True)
                 if t < tinc:
-                    tinc, teng = t, spent["engine"]
+                    tinc, teng, tsub = t, spent["engine"], spent["new"]
                 engine.clear_cache()
                 B2, t = clock(braid_group, G2, n, discrete=True)
                 tnew = min(tnew, t)
@@ -163,12 +196,36 @@ def incremental(big: bool = False, reps: int = 3) -> None:
                 B3, t = clock(braid_group, G2, n, discrete=True, order=B1.notes["order"])
                 tsame = min(tsame, t)
             print(f"{name:<14} n={n} |E|={G2.num_edges:<3d} +edge {extra}: incremental {tinc:.4f}s "
-                  f"(engine {teng:.4f}s), from scratch {tnew:.4f}s ({tnew / tinc:.1f}x), "
-                  f"same order {tsame:.4f}s ({tsame / tinc:.1f}x); {B1.num_generators}/"
+                  f"(engine {teng:.4f}s, new subproblems {tsub:.4f}s), from scratch {tnew:.4f}s "
+                  f"({tnew / tinc:.1f}x), same order {tsame:.4f}s ({tsame / tinc:.1f}x); {B1.num_generators}/"
                   f"{B1.num_relators} vs {B2.num_generators}/{B2.num_relators} and "
                   f"{B3.num_generators}/{B3.num_relators}", flush=True)
     finally:
         groups._top = top
+        engine.Engine._new = new
+
+
+def incremental_sizes(reps: int = 3) -> None:
+    """The incremental ratio as the graph grows: grids a x (a + 1), n = 3, a
+    cycle-closing edge (corner to corner) and a hanging edge (at 2,2); CPU
+    time, best of ``reps``.  The new step's own work is an (n - 1)-robot
+    problem on most of G, so its share of the total falls as G grows."""
+    print(f"== incremental ratio by size: grids, n = 3 (best of {reps}, CPU time)")
+    for a in range(3, 8):
+        G = grid(a, a + 1)
+        for kind, G2 in (("cycle", G.add_edge("1,1", f"{a},{a + 1}")),
+                         ("hanging", G.add_hanging_edge("2,2", "new"))):
+            tinc = tnew = float("inf")
+            for _ in range(reps):
+                engine.clear_cache()
+                braid_group(G, 3, discrete=True)
+                _, t = clock(braid_group, G2, 3, discrete=True)
+                tinc = min(tinc, t)
+                engine.clear_cache()
+                _, t = clock(braid_group, G2, 3, discrete=True)
+                tnew = min(tnew, t)
+            print(f"grid{a}x{a + 1} |E|={G2.num_edges:<3d} {kind:<8s} incremental {tinc:.4f}s, "
+                  f"from scratch {tnew:.4f}s ({tnew / tinc:.1f}x)", flush=True)
 
 
 def pure() -> None:
@@ -203,4 +260,6 @@ if __name__ == "__main__":
     what = sys.argv[1:] or ["fs", "big", "incremental", "families", "pure"]
     for w in what:
         {"fs": fs, "families": families, "big": big, "incremental": incremental, "pure": pure,
-         "incremental-big": lambda: incremental(big=True)}[w]()
+         "incremental-big": lambda: incremental(big=True),
+         "incremental-hanging": lambda: incremental(hanging=True),
+         "incremental-sizes": incremental_sizes}[w]()
