@@ -6,7 +6,10 @@ Three formats, told apart by their ``"format"`` key (INTERFACES.md):
 - ``braidlang-graph/1``: ``vertices``, ``edges`` (name pairs, edge i is the
   i-th pair, directed as written), ``steps`` (the construction history, so the
   engine can replay it) and, for a subdivision or a subgraph, ``origin`` and
-  ``parent`` (the parent graph's document without its own format key);
+  ``parent`` (the parent graph's document without its own format key); for
+  a graph grown by steps from a subdivision or subgraph, ``grown_from``: how
+  many vertices, edges and steps that first part has, with its ``origin`` and
+  ``parent`` (the engine's construction order follows it: ``default_order``);
 - ``braidlang-motion/1``: ``graph``, ``robots``, ``ordered``, ``configs``,
   ``edges`` (as ``Motion.to_json``: an edge index per step, ``[index, -1]`` for
   a loop edge run backwards);
@@ -70,7 +73,31 @@ def _graph_body(graph: Graph, parent: bool) -> dict:
     if parent and graph.parent is not None and graph.origin is not None:
         d["origin"] = list(graph.origin)
         d["parent"] = _graph_body(graph.parent, True)
+    base = graph._cache.get("base")  # the subdivision this graph was grown from (Graph._extend)
+    if parent and base is not None and base.parent is not None and base.origin is not None:
+        d["grown_from"] = {"vertices": base.num_vertices, "edges": base.num_edges,
+                           "steps": len(base.steps), "origin": list(base.origin),
+                           "parent": _graph_body(base.parent, True)}
     return d
+
+
+def _grown_from(G: Graph, d: Any) -> Graph:
+    """The first part of G that a ``grown_from`` entry describes."""
+    if not isinstance(d, dict):
+        raise InterchangeError("grown_from must be a JSON object")
+    try:
+        k, m, s = (int(d[key]) for key in ("vertices", "edges", "steps"))
+        parent = graph_from_json(d["parent"])
+        origin = [int(x) for x in d["origin"]]
+    except KeyError as e:
+        raise InterchangeError(f"grown_from needs {e.args[0]!r}") from None
+    except (TypeError, ValueError):
+        raise InterchangeError("grown_from: vertices, edges, steps and origin must be integers") from None
+    if not (0 <= k <= G.num_vertices and 0 <= m <= G.num_edges and 1 <= s <= len(G.steps)):
+        raise InterchangeError("grown_from: more vertices, edges or steps than the graph has")
+    if len(origin) != m or not all(0 <= x < parent.num_edges for x in origin):
+        raise InterchangeError("grown_from: origin must give, for each edge, an edge index of the parent")
+    return Graph(G.vertices[:k], G.edges[:m], G.steps[:s], origin=origin, parent=parent)
 
 
 def graph_from_json(d: dict) -> Graph:
@@ -105,6 +132,8 @@ def graph_from_json(d: dict) -> Graph:
         raise InterchangeError(f"bad graph: {e}") from None
     if parent is not None:
         G = Graph(G.vertices, G.edges, G.steps, origin=origin, parent=parent)
+    if d.get("grown_from") is not None:
+        G._cache["base"] = _grown_from(G, d["grown_from"])
     return G
 
 

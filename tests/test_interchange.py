@@ -142,6 +142,31 @@ def test_subdivision_keeps_its_parent():
     assert "parent" not in graph_to_json(G, parent=False)
 
 
+def test_graph_grown_from_a_subdivision_keeps_its_order():
+    # the engine follows the subdivision's order for the first part of a graph
+    # grown from it (default_order): the document must not lose it, or the same
+    # graph gets another presentation after a round trip (25/21 vs 18/14 here)
+    from braidlang.engine import default_order
+    from braidlang.groups import braid_group
+    G = complete_graph(5).subdivide(3).add_edge("1", "e0.1").add_hanging_edge("2", "x")
+    d = through_text(graph_to_json(G))
+    assert d["grown_from"]["vertices"] == 25 and d["grown_from"]["steps"] == 1
+    H = graph_from_json(d)
+    assert same_graph(G, H) and graph_to_json(H) == d
+    assert default_order(H) == default_order(G) != default_order(graph_from_json(
+        {k: v for k, v in d.items() if k != "grown_from"}))
+    a, b = braid_group(G, 2, discrete=True), braid_group(H, 2, discrete=True)
+    assert (a.num_generators, a.num_relators) == (b.num_generators, b.num_relators)
+    for bad, match in [({"vertices": 99, "edges": 1, "steps": 1, "origin": [0], "parent": d["grown_from"]["parent"]},
+                        "more vertices"),
+                       ({"vertices": 2, "edges": 1, "steps": 1, "origin": [999], "parent": d["grown_from"]["parent"]},
+                        "origin must give"),
+                       ({"vertices": 2, "edges": 1, "steps": 1}, "needs 'parent'"),
+                       ("x", "must be a JSON object")]:
+        with pytest.raises(InterchangeError, match=match):
+            graph_from_json({**d, "grown_from": bad})
+
+
 def test_plain_graph_part_of_a_presentation_document():
     G = graph_from_json({"vertices": ["a", "b"], "edges": [["a", "b"], ["b", "b"]]})
     assert G.edges == (("a", "b"), ("b", "b")) and G.is_loop(1)
