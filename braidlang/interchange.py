@@ -36,7 +36,8 @@ import os
 from typing import Any, Iterable
 
 from .graph import Graph, GraphError, Step
-from .motion import Motion
+from .motion import Motion, _is_int, excerpt
+from .presentation import _quoted
 
 GRAPH_FORMAT = "braidlang-graph/1"
 MOTION_FORMAT = "braidlang-motion/1"
@@ -114,17 +115,19 @@ def graph_from_json(d: dict) -> Graph:
     fmt = d.get("format", GRAPH_FORMAT)
     if fmt != GRAPH_FORMAT:
         raise InterchangeError(f"not a {GRAPH_FORMAT} document (format is {fmt!r})")
-    try:
-        vertices = [_str(v, "a vertex name") for v in d["vertices"]]
-        edges = [_pair(e) for e in d["edges"]]
-    except KeyError as e:
-        raise InterchangeError(f"a graph document needs {e.args[0]!r}") from None
-    steps = [_step(s) for s in d.get("steps", [["from_edges"]])]
+    for key in ("vertices", "edges"):
+        if key not in d:
+            raise InterchangeError(f"a graph document needs {key!r}")
+    # a string or a number would be read (or fail) element by element otherwise
+    vertices = [_str(v, "a vertex name") for v in _list(d["vertices"], "'vertices'")]
+    edges = [_pair(e) for e in _list(d["edges"], "'edges'")]
+    steps = [_step(s) for s in _list(d.get("steps", [["from_edges"]]), "'steps'")]
     parent = origin = None
     if d.get("parent") is not None:
         parent = graph_from_json(d["parent"])
-        origin = [int(k) for k in d.get("origin", ())]
-        if len(origin) != len(edges) or not all(0 <= k < parent.num_edges for k in origin):
+        origin = _list(d.get("origin", []), "'origin'")
+        if (len(origin) != len(edges)
+                or not all(_is_int(k) and 0 <= k < parent.num_edges for k in origin)):
             raise InterchangeError("origin must give, for each edge, an edge index of the parent")
     try:
         G = _replay(vertices, edges, steps)
@@ -248,10 +251,16 @@ def _apply(G: Graph, s: Step) -> Graph:
 
 def _step(s) -> Step:
     if isinstance(s, dict):  # also accept {"kind": ..., "args": [...]}
-        s = [s.get("kind"), *s.get("args", [])]
+        s = [s.get("kind"), *_list(s.get("args", []), "a step's 'args'")]
     if not isinstance(s, list) or not s or not isinstance(s[0], str):
         raise InterchangeError(f"a step must be [kind, vertex, ...], not {s!r}")
     return Step(s[0], tuple(_str(a, "a step's vertex") for a in s[1:]))
+
+
+def _list(x, what: str) -> list:
+    if not isinstance(x, (list, tuple)):
+        raise InterchangeError(f"{what} must be a list, not {excerpt(x)}")
+    return list(x)
 
 
 def _str(x, what: str) -> str:
@@ -281,24 +290,41 @@ def motion_to_json(motion: Motion) -> dict:
 
 def motion_from_json(d: dict, graph: Graph | None = None) -> Motion:
     """The motion of a ``braidlang-motion/1`` document (on ``graph`` when given,
-    which must have the same vertices and edges as the document's)."""
+    which must have the same vertices and edges as the document's; the
+    document may then leave out its own).  Every field is checked: an
+    :class:`InterchangeError` names the first one missing or wrong."""
     fmt = d.get("format") if isinstance(d, dict) else None
     if fmt != MOTION_FORMAT:
         raise InterchangeError(f"not a {MOTION_FORMAT} document (format is {fmt!r})")
-    G = graph_from_json(d["graph"]) if d.get("graph") is not None else None
+    missing = [k for k in ("robots", "ordered", "configs") if k not in d]
+    if d.get("graph") is None and graph is None:
+        missing.insert(0, "graph")
+    if missing:  # "edges" may be left out (Motion.from_json), so it is not asked for
+        raise InterchangeError("bad motion: a motion document needs 'graph', 'robots', 'ordered' "
+                               f"and 'configs'; this one has no {_quoted(missing)}")
+    robots, ordered = d["robots"], d["ordered"]
+    if not _is_int(robots) or robots < 0:
+        raise InterchangeError(f"bad motion: 'robots' must be an integer >= 0, "
+                               f"not {excerpt(robots)}")
+    if not isinstance(ordered, bool):
+        raise InterchangeError(f"bad motion: 'ordered' must be true or false, "
+                               f"not {excerpt(ordered)}")
+    try:
+        G = graph_from_json(d["graph"]) if d.get("graph") is not None else None
+    except InterchangeError as e:
+        raise InterchangeError(f"bad motion: 'graph': {e}") from None
     if graph is not None:
         if G is not None and G != graph:
             raise InterchangeError("the motion's graph is not the given graph")
         G = graph
-    if G is None:
-        raise InterchangeError("a motion document needs its graph")
     from .motion import MotionError
     try:
-        m = Motion.from_json(G, d, bool(d.get("ordered", False)))
-    except (MotionError, GraphError, KeyError, TypeError) as e:
+        m = Motion.from_json(G, d, ordered)
+    except (MotionError, GraphError) as e:
         raise InterchangeError(f"bad motion: {e}") from None
-    if "robots" in d and int(d["robots"]) != m.robots:
-        raise InterchangeError(f"the document says {d['robots']} robots, but its configurations "
+    if robots != m.robots:
+        raise InterchangeError(f"bad motion: the document says {robots} "
+                               f"robot{'' if robots == 1 else 's'}, but its configurations "
                                f"have {m.robots}")
     return m
 
@@ -317,12 +343,15 @@ def presentation_from_json(d: dict):
     its history and parent (so a topological group's pictures still show the
     original vertices)."""
     from .presentation import Presentation, PresentationError
-    try:
+    try:  # it checks the document against the format
         P = Presentation.from_json(d)
-    except (PresentationError, KeyError, TypeError, ValueError) as e:
+    except PresentationError as e:
         raise InterchangeError(f"bad presentation: {e}") from None
-    if d.get("graph") is not None:
-        G = graph_from_json(d["graph"])
+    if d["graph"] is not None:
+        try:  # the history and parent, which Presentation.from_json leaves out
+            G = graph_from_json(d["graph"])
+        except InterchangeError as e:
+            raise InterchangeError(f"bad presentation: 'graph': {e}") from None
         P.graph = G
         for g in P.generators:  # rebind each motion to the graph with its history
             if g.motion is not None:
@@ -345,7 +374,10 @@ def to_json(value) -> dict:
 
 def from_json(d: dict):
     """The value of a document, by its ``format``."""
-    fmt = d.get("format") if isinstance(d, dict) else None
+    if not isinstance(d, dict):
+        raise InterchangeError(f"a braidlang document must be a JSON object with a 'format', "
+                               f"not {excerpt(d)}")
+    fmt = d.get("format")
     if fmt == GRAPH_FORMAT:
         return graph_from_json(d)
     if fmt == MOTION_FORMAT:

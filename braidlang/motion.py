@@ -19,6 +19,7 @@ ordered ones list robot 1, robot 2, ...
 """
 from __future__ import annotations
 
+import json
 from typing import Iterable, Iterator, Sequence
 
 from .graph import Graph, GraphError
@@ -450,7 +451,52 @@ class Motion:
 
     @classmethod
     def from_json(cls, graph: Graph, data: dict, ordered: bool = False) -> "Motion":
-        return cls.from_configs(graph, data["configs"], data.get("edges"), ordered)
+        """The motion of ``{"configs": [...], "edges": [...]}`` (as :meth:`to_json`
+        writes it; ``edges`` may be left out where each step's edge is the only
+        one joining its ends).  A document of the wrong shape raises
+        :class:`MotionError` naming the part, as a wrong step does."""
+        if not isinstance(data, dict):
+            raise MotionError("a motion must be an object with 'configs' and 'edges', "
+                              f"not {excerpt(data)}")
+        if "configs" not in data:
+            raise MotionError("a motion needs 'configs' (and 'edges')")
+        configs, edges = data["configs"], data.get("edges")
+        if not isinstance(configs, (list, tuple)):
+            raise MotionError(f"'configs' must be a list of configurations, not {excerpt(configs)}")
+        for k, c in enumerate(configs, 1):
+            # checked here, not by normalize_config: it also takes vertex indices
+            # and str() of anything, which a document must not rely on
+            if not isinstance(c, (list, tuple)) or not all(isinstance(v, str) for v in c):
+                raise MotionError(f"configuration {k} must be a list of vertex names, "
+                                  f"not {excerpt(c)}")
+            for v in c:
+                if v not in graph._index:
+                    raise MotionError(f"configuration {k}: no vertex {v!r} in the graph")
+        if edges is not None:
+            if not isinstance(edges, (list, tuple)):
+                raise MotionError(f"'edges' must be a list of edge indices, not {excerpt(edges)}")
+            for s, e in enumerate(edges, 1):
+                signed = (isinstance(e, (list, tuple)) and len(e) == 2 and _is_int(e[0])
+                          and _is_int(e[1]) and e[1] in (1, -1))
+                if not (_is_int(e) or signed):
+                    raise MotionError(f"step {s}: the edge must be an index or [index, -1] "
+                                      f"(a loop edge run backwards), not {excerpt(e)}")
+        return cls.from_configs(graph, configs, edges, ordered)
+
+
+def excerpt(x, width: int = 50) -> str:
+    """A part of a JSON document as its JSON text, cut to ``width`` characters,
+    for error messages (they are about the file, so JSON reads best)."""
+    try:
+        text = json.dumps(x, ensure_ascii=False)
+    except (TypeError, ValueError):  # not JSON: a value from Python
+        text = repr(x)
+    return text if len(text) <= width else text[:width - 3] + "..."
+
+
+def _is_int(x) -> bool:
+    """An integer of a JSON document (true and false are not numbers there)."""
+    return isinstance(x, int) and not isinstance(x, bool)
 
 
 def _edge_spec(spec) -> tuple[int, int]:

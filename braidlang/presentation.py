@@ -192,9 +192,13 @@ class Presentation:
     def rewrite(self, loop) -> Word:
         """The word in the generators of a loop at the base configuration."""
         if self.rewriter is None:
-            if self._from_json:
+            if self._from_json and self.graph is not None:
+                # the language's Word reaches here too, so name both builders
+                lang, py = (("PureBraidGroup", "pure_braid_group") if self.ordered
+                            else ("BraidGroup", "braid_group"))
                 raise PresentationError("this presentation was read from JSON and cannot rewrite "
-                                        "motions; rebuild it (e.g. with braid_group) to rewrite")
+                                        f"loops as words; build the group again (e.g. with {lang} "
+                                        f"in the language, {py} in Python) to rewrite")
             raise PresentationError("this presentation has no rewriter: its builder did not "
                                     "supply one")
         if not getattr(loop, "is_loop", False):
@@ -367,36 +371,54 @@ class Presentation:
 
     @classmethod
     def from_json(cls, d: dict) -> "Presentation":
+        """The presentation of a ``braidlang-presentation/1`` document, checked
+        against the format (INTERFACES.md): every field there, of its type, the
+        base a configuration of ``robots`` robots on the graph, each generator's
+        motion a loop at the base, each relator a list of ``[generator,
+        exponent]`` pairs.  A :class:`PresentationError` names the first field
+        that is missing or wrong.  The result cannot rewrite new loops (its
+        builder's rewriter is not in the document)."""
+        from .motion import _is_int, excerpt
+        if not isinstance(d, dict):
+            raise PresentationError(f"a {FORMAT} document must be a JSON object, not {excerpt(d)}")
         if d.get("format") != FORMAT:
             raise PresentationError(f"not a {FORMAT} document (format is {d.get('format')!r})")
-        graph = None
-        ordered = bool(d.get("ordered", False))
-        if d.get("graph") is not None:
-            from .graph import Graph
-            graph = Graph(d["graph"]["vertices"], [tuple(e) for e in d["graph"]["edges"]])
+        missing = [k for k in _FIELDS if k not in d]
+        if missing:
+            raise PresentationError(f"a presentation document needs {_quoted(_FIELDS)}; this one "
+                                    + ("has none of them" if len(missing) == len(_FIELDS)
+                                       else f"has no {_quoted(missing)}"))
+        graph = _document_graph(d["graph"])
+        robots, ordered = d["robots"], d["ordered"]
+        if not _is_int(robots) or robots < 0:
+            raise PresentationError(f"'robots' must be an integer >= 0, not {excerpt(robots)}")
+        if not isinstance(ordered, bool):
+            raise PresentationError(f"'ordered' must be true or false, not {excerpt(ordered)}")
+        base = d["base"]
+        base_idx = _document_base(base, graph, robots, ordered)
+        if not isinstance(d["generators"], _LIST):
+            raise PresentationError(f"'generators' must be a list, not {excerpt(d['generators'])}")
         gens = []
-        for g in d.get("generators", []):
+        for i, g in enumerate(d["generators"], 1):
+            if not isinstance(g, dict) or not isinstance(g.get("name"), str):
+                raise PresentationError(f"generator {i} must be an object with a 'name' "
+                                        f"(a string), not {excerpt(g)}")
+            name, desc = g["name"], g.get("description", "")
+            if not isinstance(desc, str):
+                raise PresentationError(f"generator {name!r}: 'description' must be a string, "
+                                        f"not {excerpt(desc)}")
             motion = None
             if g.get("motion") is not None:
-                if graph is None:
-                    raise PresentationError(f"generator {g['name']!r} has a motion but there is no graph")
-                from .motion import Motion
-                motion = Motion.from_json(graph, g["motion"], ordered)
-            gens.append(Generator(g["name"], motion, g.get("description", "")))
-        index = {g.name: i for i, g in enumerate(gens)}
-        rels = []
-        for r in d.get("relators", []):
-            letters = []
-            for name, e in r:
-                if name not in index:
-                    raise PresentationError(f"relator uses unknown generator {name!r}")
-                e = int(e)
-                letters.extend([(index[name] + 1) * (1 if e > 0 else -1)] * abs(e))
-            rels.append(letters)
-        base = d.get("base")
-        P = cls(gens, rels, graph=graph, robots=int(d.get("robots", 0)), ordered=ordered,
-                base=tuple(base) if base is not None else None, trace=d.get("trace", ()),
-                method=d.get("method", ""))
+                motion = _document_motion(name, g["motion"], graph, base_idx, ordered)
+            gens.append(Generator(name, motion, desc))
+        rels = _document_relators(d["relators"], {g.name: i for i, g in enumerate(gens)})
+        method, trace = d.get("method", ""), d.get("trace", [])
+        if not isinstance(method, str):
+            raise PresentationError(f"'method' must be a string, not {excerpt(method)}")
+        if not isinstance(trace, _LIST) or not all(isinstance(t, str) for t in trace):
+            raise PresentationError(f"'trace' must be a list of strings, not {excerpt(trace)}")
+        P = cls(gens, rels, graph=graph, robots=robots, ordered=ordered,
+                base=tuple(base) if base is not None else None, trace=trace, method=method)
         P._from_json = True
         return P
 
@@ -411,6 +433,126 @@ class Presentation:
         from .homomorphisms import count_homomorphisms
         return count_homomorphisms(self.num_generators, [r.letters for r in self._relators],
                                    target, onto=onto)
+
+
+# the fields of a presentation document (INTERFACES.md); "graph" and "base" are
+# null for a group without motions (FreeGroup, from_gap)
+_FIELDS = ("graph", "robots", "ordered", "base", "generators", "relators")
+# letters a document's relators may spell out: an exponent of 10^9 would fill memory
+_MAX_LETTERS = 10_000_000
+# what a document's lists may be: JSON gives lists, a Python caller may use tuples
+_LIST = (list, tuple)
+
+
+def _quoted(keys: Sequence[str]) -> str:
+    """Field names for a message: ``'a'``, ``'a' and 'b'``, ``'a', 'b' and 'c'``."""
+    q = [f"'{k}'" for k in keys]
+    return q[0] if len(q) == 1 else ", ".join(q[:-1]) + " and " + q[-1]
+
+
+def _document_graph(g):
+    """The graph of a presentation document's ``graph`` field (None for null):
+    its vertices and edges; :func:`braidlang.interchange.presentation_from_json`
+    adds the history."""
+    from .graph import Graph, GraphError
+    from .motion import excerpt
+    if g is None:
+        return None
+    if not isinstance(g, dict) or "vertices" not in g or "edges" not in g:
+        raise PresentationError(f"'graph' must be an object with 'vertices' and 'edges' (or null), "
+                                f"not {excerpt(g)}")
+    vs, es = g["vertices"], g["edges"]
+    if not isinstance(vs, _LIST) or not all(isinstance(v, str) for v in vs):
+        raise PresentationError(f"'graph': 'vertices' must be a list of names, not {excerpt(vs)}")
+    if not isinstance(es, _LIST):
+        raise PresentationError(f"'graph': 'edges' must be a list of pairs of vertex names, "
+                                f"not {excerpt(es)}")
+    for k, e in enumerate(es):
+        if not isinstance(e, _LIST) or len(e) != 2 or not all(isinstance(v, str) for v in e):
+            raise PresentationError(f"'graph': edge {k} must be a pair of vertex names, "
+                                    f"not {excerpt(e)}")
+    try:
+        return Graph(vs, [tuple(e) for e in es])
+    except GraphError as err:
+        raise PresentationError(f"'graph': {err}") from None
+
+
+def _document_base(base, graph, robots: int, ordered: bool) -> tuple[int, ...] | None:
+    """The vertex indices of a document's base configuration (sorted when
+    unordered, as a motion's start is), checked against the graph and ``robots``."""
+    from .motion import excerpt
+    if base is None:
+        return None
+    if graph is None:
+        raise PresentationError("'base' names vertices of the graph, but 'graph' is null")
+    if not isinstance(base, _LIST) or not all(isinstance(v, str) for v in base):
+        raise PresentationError(f"'base' must be a list of vertex names (or null), "
+                                f"not {excerpt(base)}")
+    if len(base) != robots:
+        raise PresentationError(f"'base' has {len(base)} vertex{'' if len(base) == 1 else 'es'}, "
+                                f"but 'robots' is {robots}: the base puts one robot at each")
+    idx: list[int] = []
+    for v in base:
+        if v not in graph._index:
+            raise PresentationError(f"'base': {v!r} is not a vertex of the graph")
+        idx.append(graph._index[v])
+    if len(set(idx)) != len(idx):
+        v = next(v for k, v in enumerate(base) if v in base[:k])
+        raise PresentationError(f"'base' puts two robots at {v!r}")
+    return tuple(idx) if ordered else tuple(sorted(idx))
+
+
+def _document_motion(name: str, m, graph, base: tuple[int, ...] | None, ordered: bool):
+    """A generator's motion from its document, checked to be a loop at the base."""
+    from .graph import GraphError
+    from .motion import Motion, MotionError
+    if graph is None:
+        raise PresentationError(f"generator {name!r} has a motion, but 'graph' is null")
+    if base is None:
+        raise PresentationError(f"generator {name!r} has a motion, but 'base' is null "
+                                "(a generator's motion is a loop at the base)")
+    try:
+        motion = Motion.from_json(graph, m, ordered)
+    except (MotionError, GraphError) as e:
+        raise PresentationError(f"generator {name!r}: bad motion: {e}") from None
+    want = [graph.name(i) for i in base]
+    for what, c in (("starts", motion.start_idx), ("ends", motion.end_idx)):
+        if c != base:
+            raise PresentationError(f"generator {name!r}: its motion {what} at "
+                                    f"{[graph.name(i) for i in c]}, not at the base {want} "
+                                    "(a generator's motion is a loop at the base)")
+    return motion
+
+
+def _document_relators(rels, index: dict[str, int]) -> list[list[int]]:
+    """The letters of a document's relators: each a list of ``[generator,
+    exponent]`` pairs (syllables, as :meth:`Presentation.to_json` writes them)."""
+    from .motion import _is_int, excerpt
+    if not isinstance(rels, _LIST):
+        raise PresentationError(f"'relators' must be a list, not {excerpt(rels)}")
+    out, total = [], 0
+    for i, r in enumerate(rels, 1):
+        if not isinstance(r, _LIST):
+            raise PresentationError(f"relator {i} must be a list of [generator, exponent] pairs, "
+                                    f"not {excerpt(r)}")
+        letters: list[int] = []
+        for s in r:
+            if not isinstance(s, _LIST) or len(s) != 2 or not isinstance(s[0], str):
+                raise PresentationError(f"relator {i}: each part must be a pair [generator, "
+                                        f"exponent], not {excerpt(s)}")
+            name, e = s
+            if name not in index:
+                raise PresentationError(f"relator {i} uses unknown generator {name!r}")
+            if not _is_int(e) or e == 0:
+                raise PresentationError(f"relator {i}: the exponent of {name!r} must be a nonzero "
+                                        f"integer, not {excerpt(e)}")
+            total += abs(e)
+            if total > _MAX_LETTERS:
+                raise PresentationError(f"the relators are too long: more than {_MAX_LETTERS} "
+                                        "letters")
+            letters.extend([(index[name] + 1) * (1 if e > 0 else -1)] * abs(e))
+        out.append(letters)
+    return out
 
 
 def _gap_string(name: str) -> str:
