@@ -130,7 +130,9 @@ class Graph:
         return hash((self.vertices, self.edges))
 
     def __repr__(self) -> str:
-        return f"<graph with {self.num_vertices} vertices and {self.num_edges} edges>"
+        nv, ne = self.num_vertices, self.num_edges
+        return (f"<graph with {nv} {'vertex' if nv == 1 else 'vertices'} and "
+                f"{ne} edge{'' if ne == 1 else 's'}>")
 
     def index(self, v: str | int) -> int:
         """The index of a vertex given by name (or already an index)."""
@@ -393,8 +395,12 @@ class Graph:
             counts = [pieces.get(k, 1) for k in range(m)]
         else:
             counts = list(pieces)
-        if len(counts) != m or any(c < 1 for c in counts):
-            raise GraphError("subdivide: each edge needs a number of pieces >= 1")
+        if len(counts) != m:
+            raise GraphError(f"subdivide: give one number of pieces per edge ({m}), not {len(counts)}")
+        bad = next((k for k, c in enumerate(counts) if c < 1), None)
+        if bad is not None:
+            raise GraphError(f"subdivide: each edge needs a number of pieces >= 1, "
+                             f"not {counts[bad]} (edge {bad})")
         verts = list(self.vertices)
         taken = set(verts)
         edges: list[tuple[str, str]] = []

@@ -46,6 +46,11 @@ class BraidGroupError(ValueError):
     """A braid group that cannot be computed as asked (empty space, bad input)."""
 
 
+def _n(count: int, word: str, plural: str | None = None) -> str:
+    """``1 robot``, ``2 robots``: messages and traces count in plain English."""
+    return f"{count} {word if count == 1 else (plural or word + 's')}"
+
+
 def _without_gc(f):
     """Run f with Python's cyclic garbage collector paused: the engine
     allocates millions of small tuples and lists but hardly any reference
@@ -102,7 +107,7 @@ def braid_group(graph: Graph, n: int, discrete: bool = False, method: str = "kur
     H, order, notes = _prepare(graph, n, discrete, order)
     ubase = normalize_config(H, base) if base is not None else None
     if ubase is not None and len(ubase) != n:
-        raise BraidGroupError(f"the base configuration has {len(ubase)} robots, not {n}")
+        raise BraidGroupError(f"the base configuration has {_n(len(ubase), 'robot')}, not {n}")
     smap = reduction(H, n, order) if reduce_subdivision else None
     if smap is None:
         return _narrated(_engine_presentation(H, n, order, ubase, simplify_factors, notes))
@@ -227,7 +232,7 @@ def pure_braid_group(graph: Graph, n: int, discrete: bool = False, method: str =
     if base is not None:
         pos = normalize_config(H, base, ordered=True)
         if len(pos) != n:
-            raise BraidGroupError(f"the base configuration has {len(pos)} robots, not {n}")
+            raise BraidGroupError(f"the base configuration has {_n(len(pos), 'robot')}, not {n}")
     smap = reduction(H, n, order) if reduce_subdivision else None
     if smap is None:
         return _narrated(_ordered_presentation(H, n, order, pos, simplify_factors, notes))
@@ -281,11 +286,12 @@ def _prepare(graph: Graph, n: int, discrete: bool, order):
         H, extended = _subdivision(graph, n)
         if extended:
             notes.append(f"topological B_{n}: computed on a sufficient subdivision that extends the "
-                         f"one of the graph it was built from ({H.num_vertices} vertices, "
-                         f"{H.num_edges} edges; MATH.md 2), so the engine's memo is reused")
+                         f"one of the graph it was built from ({_n(H.num_vertices, 'vertex', 'vertices')}, "
+                         f"{_n(H.num_edges, 'edge')}; MATH.md 2), so the engine's memo is reused")
         else:
             notes.append(f"topological B_{n}: computed on the smallest sufficient subdivision "
-                         f"({H.num_vertices} vertices, {H.num_edges} edges; MATH.md 2)")
+                         f"({_n(H.num_vertices, 'vertex', 'vertices')}, {_n(H.num_edges, 'edge')}; "
+                         f"MATH.md 2)")
     elif not discrete:
         notes.append(f"topological B_{n}: the graph is already sufficiently subdivided")
     else:
@@ -299,8 +305,9 @@ def _prepare(graph: Graph, n: int, discrete: bool, order):
         within = {j: i for i, j in enumerate(default_order(H))}
         order = sorted(range(H.num_edges), key=lambda j: (rank[H.origin[j]], within[j]))
     if n > H.num_vertices:
-        raise BraidGroupError(f"UD(G, {n}) is empty: {n} robots need {n} distinct vertices, but the "
-                              f"graph has {H.num_vertices}")
+        raise BraidGroupError(f"UD(G, {n}) is empty: {_n(n, 'robot')} need{'s' if n == 1 else ''} "
+                              f"{n} distinct {'vertex' if n == 1 else 'vertices'}, but the graph "
+                              f"has {H.num_vertices}")
     return H, order, notes
 
 
@@ -419,12 +426,14 @@ def _otrace(E, top) -> list[str]:
             S = big[0].raw if not hasattr(big[0], "node") else big[0]
         for T in chain[::-1]:
             N = T.node
-            lines.append(f"edge {N.e} ({G.name(N.u)} - {G.name(N.v)}), {T.k} robots on {len(T.vset)} "
-                         f"vertices: {T.kind}; {T.info['vertex_spaces']} vertex spaces, "
-                         f"{T.info['edge_spaces']} edge spaces; +{T.info['stable_letters']} stable "
-                         f"letters, +{T.info['cylinder_relators']} cylinder relators; now {len(T.gens)} "
-                         f"generators, {len(T.rels)} relators")
-    lines.append(f"{len(E.nodes)} ordered subproblems, {len(E.osubs)} components memoized")
+            lines.append(f"edge {N.e} ({G.name(N.u)} - {G.name(N.v)}), {_n(T.k, 'robot')} on "
+                         f"{_n(len(T.vset), 'vertex', 'vertices')}: {T.kind}; "
+                         f"{_n(T.info['vertex_spaces'], 'vertex space')}, "
+                         f"{_n(T.info['edge_spaces'], 'edge space')}; "
+                         f"+{_n(T.info['stable_letters'], 'stable letter')}, "
+                         f"+{_n(T.info['cylinder_relators'], 'cylinder relator')}; "
+                         f"now {_n(len(T.gens), 'generator')}, {_n(len(T.rels), 'relator')}")
+    lines.append(f"{_n(len(E.nodes), 'ordered subproblem')}, {_n(len(E.osubs), 'component')} memoized")
     return lines
 
 
@@ -493,19 +502,19 @@ def _trace(E: Engine, top) -> list[str]:
         chain = E.root_chain(S)
         for T in chain:
             if not isinstance(T, SplitSub):
-                lines.append(f"start: {T.k} robot{'s' if T.k != 1 else ''} on {len(T.vset)} vertices, "
-                             f"{len(T.eset)} edges: {T.kind}, {len(T.gens)} generators")
+                lines.append(f"start: {_n(T.k, 'robot')} on {_n(len(T.vset), 'vertex', 'vertices')}, "
+                             f"{_n(len(T.eset), 'edge')}: {T.kind}, {_n(len(T.gens), 'generator')}")
                 continue
             u, v = G.name(T.u), G.name(T.v)
             lines.append(
-                f"edge {T.e} ({u} - {v}), {T.k} robots on {len(T.vset)} vertices: {T.kind}; "
-                f"{T.info['vertex_spaces']} vertex space{'s' if T.info['vertex_spaces'] != 1 else ''}, "
-                f"{T.info['edge_spaces']} edge space{'s' if T.info['edge_spaces'] != 1 else ''}; "
-                f"+{T.info['stable_letters']} stable letter{'s' if T.info['stable_letters'] != 1 else ''}, "
-                f"+{T.info['cylinder_relators']} cylinder relator"
-                f"{'s' if T.info['cylinder_relators'] != 1 else ''}; now {len(T.gens)} generators, "
-                f"{len(T.rels)} relators")
-    lines.append(f"{len(E.subs)} subproblems memoized")
+                f"edge {T.e} ({u} - {v}), {_n(T.k, 'robot')} on "
+                f"{_n(len(T.vset), 'vertex', 'vertices')}: {T.kind}; "
+                f"{_n(T.info['vertex_spaces'], 'vertex space')}, "
+                f"{_n(T.info['edge_spaces'], 'edge space')}; "
+                f"+{_n(T.info['stable_letters'], 'stable letter')}, "
+                f"+{_n(T.info['cylinder_relators'], 'cylinder relator')}; "
+                f"now {_n(len(T.gens), 'generator')}, {_n(len(T.rels), 'relator')}")
+    lines.append(f"{_n(len(E.subs), 'subproblem')} memoized")
     return lines
 
 

@@ -43,7 +43,7 @@ def test_print_view_display():
     assert printed('Display(rec(a := 1, b := [2]));') == "rec(\n  a := 1,\n  b := [ 2 ] )\n"
     assert printed('Display(rec());') == "rec(  )\n"
     assert printed('G := Segment("a", "b");; Display(G);') == (
-        "<graph with 2 vertices and 1 edges>\nvertices: a, b\nedge 1: a - b\n")
+        "<graph with 2 vertices and 1 edge>\nvertices: a, b\nedge 1: a - b\n")
     assert run('String([1, "a"]);') == '[ 1, "a" ]'
     assert run('String(12);') == "12"
     assert run('ViewString("a");') == '"a"'
@@ -610,7 +610,9 @@ def test_draw_argument_orders_and_options(tmp_path):
     assert (tmp_path / "c.svg").read_text() == draw(G, None, ["1", "2"], edge_labels=True)
     assert (tmp_path / "c.svg").read_text() != (tmp_path / "a.svg").read_text()
     assert "three arms" in (tmp_path / "d.svg").read_text()
-    for src, msg in [(f'Draw(T, "{tmp_path / "e.svg"}", rec(colour := 1));', "unknown option 'colour' of Draw"),
+    for src, msg in [(f'Draw(T, "{tmp_path / "e.svg"}", rec(colour := 1));',
+                      "unknown option 'colour'; the options of Draw are edge_labels, vertex_labels, "
+                      "subdivision_labels, title, width and height"),
                      (f'Draw(T, "{tmp_path / "e.svg"}", rec(edge_labels := 1));',
                       "the option edge_labels must be true or false, not an integer"),
                      ('Draw(T, ["1"]);', "Draw needs a file name"),

@@ -75,8 +75,9 @@ def test_tree_rank_known_values(s):
     with pytest.raises(BraidlangError) as e:
         s.run("TreeBraidRank(Cycle(4));")
     assert "must be a tree" in e.value.message
-    assert e.value.file.endswith("formulas.brd")                # the error is in the stdlib file
-    assert e.value.stack and "TreeBraidRank" in e.value.stack[-1]
+    # the stdlib's Error is the caller's mistake: it names the user's call
+    assert (e.value.file, e.value.line, e.value.column) == ("<input>", 1, 1)
+    assert e.value.source_line == "TreeBraidRank(Cycle(4));" and e.value.stack == []
 
 
 @pytest.mark.parametrize("n, k", [(2, 3), (2, 4), (3, 3), (3, 5), (4, 4), (1, 6)])

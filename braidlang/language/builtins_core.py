@@ -13,8 +13,10 @@ from __future__ import annotations
 import time
 from fractions import Fraction
 from functools import cmp_to_key
+from pathlib import Path
 from typing import Callable
 
+from ..errors import BraidlangError
 from .evaluator import LanguageError
 from .values import (HOLE, NO_VALUE, Builtin, Closure, Fail, GroupWord, RandomSource, Range,
                      Record, display_string, less, print_string, sort_key, type_name, view)
@@ -1024,12 +1026,56 @@ def _normws(interp, s):
 
 
 # --------------------------------------------------------------- the session
+_STDLIB_DIR: Path | None = None
+
+
+def _in_stdlib(file: str) -> bool:
+    """True if ``file`` is one of the standard library's own .brd files."""
+    global _STDLIB_DIR
+    if _STDLIB_DIR is None:
+        from ..session import stdlib_dir
+        _STDLIB_DIR = stdlib_dir().resolve()
+    if not file.endswith(".brd"):  # <input>, -e, and stdlib/*.tst transcripts are the user's
+        return False
+    try:
+        return Path(file).resolve().parent == _STDLIB_DIR
+    except (OSError, ValueError):
+        return False
+
+
+def caller_error(interp, message: str) -> BraidlangError:
+    """The error for ``Error(...)`` at the current call.  Inside the standard
+    library an Error is an argument check (Star(-1)), so it is placed at the
+    innermost call made from outside the stdlib (the user's own line, with its
+    caret) and the "called from" lines start above it."""
+    node = interp.call_node
+    if node is None or not _in_stdlib(node.span.file):
+        return interp.error(node, message)
+    full = interp.stack
+    for i in range(len(full) - 1, -1, -1):
+        span = full[i][1]
+        if span.line and not _in_stdlib(span.file):
+            break
+    else:  # called from nowhere outside the stdlib: keep the stdlib's position
+        return interp.error(node, message)
+    interp.stack = full[:i]  # the frames above the user's call, formatted as usual
+    try:
+        frames = interp.stack_text()
+    finally:
+        interp.stack = full
+    return BraidlangError(message, file=span.file, line=span.line, column=span.column,
+                          end_line=span.end_line, end_column=span.end_column,
+                          source_line=interp.source_line(span), stack=frames)
+
+
 @builtin("Error")
 def _error(interp, *args):
     """Error(message, ...)
 
-    Stops with an error whose message is the arguments printed one after the other."""
-    raise interp.error(interp.call_node, "".join(print_string(a) for a in args) or "Error")
+    Stops with an error whose message is the arguments printed one after the
+    other.  An Error in the standard library names the call that gave it the
+    bad arguments."""
+    raise caller_error(interp, "".join(print_string(a) for a in args) or "Error")
 
 
 @builtin("Runtime")

@@ -73,6 +73,28 @@ def edge_index(G, k, what: str = "the edge") -> int:
     return k - 1
 
 
+_OPTION_KINDS = {bool: "true or false", str: "a string", int: "a positive integer"}
+
+
+def options_record(r: Record, spec: dict[str, type], fname: str) -> dict[str, Any]:
+    """The components of an options record checked against ``spec`` (name ->
+    bool, str, or int for a positive integer): a misspelt name such as
+    ``orderd := true`` is an error rather than an option silently ignored."""
+    out: dict[str, Any] = {}
+    for key, v in r.items():
+        t = spec.get(key)
+        if t is None:
+            known = list(spec)
+            names = ", ".join(known[:-1]) + " and " + known[-1] if len(known) > 1 else known[0]
+            raise LanguageError(f"unknown option {key!r}; the options of {fname} are {names}")
+        ok = isinstance(v, bool) if t is bool else (isinstance(v, str) if t is str else is_int(v) and v > 0)
+        if not ok:
+            got = str(v) if t is int and is_int(v) else type_name(v)  # width := 0: the value is wrong
+            raise LanguageError(f"the option {key} must be {_OPTION_KINDS[t]}, not {got}")
+        out[key] = v
+    return out
+
+
 def _edge_spec(G, e):
     """A motion step's edge in the language (k or [k, -1]) -> the library's."""
     if isinstance(e, list) and len(e) == 2:
@@ -425,8 +447,17 @@ def _subdivision(interp, G, pieces):
     G = want_graph(G)
     if isinstance(pieces, (list, Range)):
         p = [want_int(x, "each number of pieces") for x in want_list(pieces)]
+        # the length first: a short list is not a bad number of pieces
+        if len(p) != G.num_edges:
+            raise LanguageError(f"the list needs one number of pieces per edge "
+                                f"({G.num_edges} here), not {len(p)}")
+        for k, c in enumerate(p, 1):
+            if c < 1:
+                raise LanguageError(f"edge {k} needs a number of pieces >= 1, not {c}")
     else:
         p = want_int(pieces, "the number of pieces")
+        if p < 1:
+            raise LanguageError(f"the number of pieces must be >= 1, not {p}")
     return G.subdivide(p)
 
 
@@ -469,9 +500,16 @@ def _steps(interp, G):
 def _randommulti(interp, nv, ne, seed=None):
     """RandomMultigraph(vertices, edges) or RandomMultigraph(vertices, edges, seed)
 
-    A random connected multigraph (loops and multiple edges allowed)."""
+    A random connected multigraph (loops and multiple edges allowed) with at
+    least one vertex and at least vertices - 1 edges."""
     from ..families import random_multigraph
-    return random_multigraph(want_int(nv), want_int(ne), None if seed is None else want_int(seed))
+    nv, ne = want_int(nv, "the number of vertices"), want_int(ne, "the number of edges")
+    if nv < 1:
+        raise LanguageError(f"the number of vertices must be >= 1, not {nv}")
+    if ne < nv - 1:  # else the spanning tree alone would give more edges than asked for
+        raise LanguageError(f"a connected graph on {nv} vertices needs at least {nv - 1} "
+                            f"edge{'s' if nv != 2 else ''}, not {ne}")
+    return random_multigraph(nv, ne, None if seed is None else want_int(seed, "the seed"))
 
 
 # ----------------------------------------------------------------- motions
@@ -650,6 +688,9 @@ def _describe(interp, m, limit=None):
     return describe_motion(want_motion(m), None if limit is None else want_int(limit))
 
 
+_PLAN_OPTIONS = {"method": str, "ordered": bool}
+
+
 @builtin("PlanMotion")
 def _plan(interp, G, start, goal, *opts):
     """PlanMotion(G, start, goal), PlanMotion(G, start, goal, method),
@@ -661,20 +702,30 @@ def _plan(interp, G, start, goal, *opts):
     paper's planner.  With ordered true, robot i starts at start[i] and ends
     at goal[i] (an ordered motion)."""
     from ..planning import plan_motion
+    nargs((G, start, goal) + opts, 3, 5, "PlanMotion(G, start, goal), PlanMotion(G, start, goal, "
+          "method), PlanMotion(G, start, goal, method, ordered) or PlanMotion(G, start, goal, rec(...))")
     method, ordered = "optimal", False
-    for o in opts:
+    if opts:
+        o = opts[0]
+        if len(opts) == 2 and not isinstance(o, str):
+            # the documented order is (method, ordered): true first is not a shorthand here
+            raise LanguageError(f"the 4th argument must be the method (\"optimal\" or \"kurlin\") "
+                                f"when the 5th is the ordered flag, not {type_name(o)}")
         if isinstance(o, str):
             method = o
         elif isinstance(o, bool):
-            ordered = o
+            ordered = o  # PlanMotion(G, s, g, true): ordered, by the default method
         elif isinstance(o, Record):
-            method = want_str(o.get("method", method), "method")
-            ordered = o.get("ordered", ordered)
-            if not isinstance(ordered, bool):
-                raise LanguageError("ordered must be true or false")
+            kw = options_record(o, _PLAN_OPTIONS, "PlanMotion")
+            method, ordered = kw.get("method", method), kw.get("ordered", ordered)
         else:
             raise LanguageError(f"an option must be a method name, true or false (ordered) "
                                 f"or a record, not {type_name(o)}")
+        if len(opts) == 2:
+            if not isinstance(opts[1], bool):
+                raise LanguageError(f"the 5th argument (ordered) must be true or false, "
+                                    f"not {type_name(opts[1])}")
+            ordered = opts[1]
     if method not in ("optimal", "kurlin"):
         raise LanguageError(f"unknown planning method {method!r}: use \"optimal\" or \"kurlin\"")
     return plan_motion(want_graph(G), vnames(start, "the start"), vnames(goal, "the goal"),
@@ -1292,16 +1343,7 @@ def _draw(interp, x, *args):
         elif isinstance(a, (list, Range)) and cfg is None:
             cfg = vnames(a, "the configuration")
         elif isinstance(a, Record):
-            for key in a.keys():
-                if key not in _DRAW_OPTIONS:
-                    raise LanguageError(f"unknown option {key!r} of Draw; the options are "
-                                        + ", ".join(_DRAW_OPTIONS))
-                v, t = a[key], _DRAW_OPTIONS[key]
-                ok = isinstance(v, bool) if t is bool else (isinstance(v, str) if t is str else is_int(v) and v > 0)
-                if not ok:
-                    what = {bool: "true or false", str: "a string", int: "a positive integer"}[t]
-                    raise LanguageError(f"the option {key} must be {what}, not {type_name(v)}")
-                kw[key] = v
+            kw.update(options_record(a, _DRAW_OPTIONS, "Draw"))
         else:
             raise LanguageError("usage: Draw(G, \"file.svg\"), Draw(G, config, \"file.svg\") or "
                                 "Draw(G, \"file.svg\", config), with an options record last")
