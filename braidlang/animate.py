@@ -27,6 +27,7 @@ from xml.sax.saxutils import escape
 from .draw import (HIGHLIGHT, INK, Circle, Curve, Frame, Raw, Scene, Text, _pil, fmt, frame_for, graph_scene,
                    item_svg, paint, path_d, place, robot_colour, robot_items, to_svg, unique_prefix,
                    write)
+from .english import counted
 from .layout import Cubic, bezier_point, is_straight, layout
 from .motion import Motion
 from .progress import progress
@@ -136,7 +137,7 @@ def motion_scene(motion: Motion, *, edge_labels: bool = False, vertex_labels: bo
     common = f'dur="{dur}" repeatCount="indefinite"'
     base, _ = graph_scene(g, frame=frame, edge_labels=edge_labels, vertex_labels=vertex_labels,
                           title=title)
-    sc = Scene(frame.width, frame.height, title=title or f"motion of {motion.robots} robots in {n} steps")
+    sc = Scene(frame.width, frame.height, title=title or f"motion of {counted(motion.robots, 'robot')} in {counted(n, 'step')}")
     # highlights under the edges: one discrete opacity animation per used edge
     per_edge: dict[int, list[int]] = {}
     for s, k in enumerate(tr.edge):

@@ -26,6 +26,7 @@ from itertools import combinations, permutations
 from math import comb, factorial
 from typing import Iterable, Iterator, Sequence
 
+from .english import counted
 from .graph import Graph
 from .motion import normalize_config
 from .progress import progress
@@ -182,7 +183,7 @@ class ConfigurationSpace:
         """A configuration given by names or indices, as indices (sorted for UD)."""
         c = normalize_config(self.graph, config, self.ordered)
         if len(c) != self.n:
-            raise ValueError(f"a configuration of {self.n} robots is needed, got {len(c)}")
+            raise ValueError(f"a configuration of {counted(self.n, 'robot')} is needed, got {len(c)}")
         return c
 
     def neighbours(self, config: Iterable) -> list[tuple[int, Config]]:
@@ -286,7 +287,8 @@ class ConfigurationSpace:
     def base_configuration(self) -> Config:
         """The canonical base point: robots at the first n vertices (in order for OD)."""
         if len(self.graph.vertices) < self.n:
-            raise ValueError(f"{self.n} robots do not fit on {len(self.graph.vertices)} vertices")
+            raise ValueError(f"{counted(self.n, 'robot')} do{'es' if self.n == 1 else ''} not fit on "
+                             f"{counted(len(self.graph.vertices), 'vertex', 'vertices')}")
         return tuple(range(self.n))
 
     # ------------------------------------------------------------- 2-cells

@@ -37,6 +37,7 @@ from .homotopy import Pile
 from .motion import Motion, normalize_config
 from .narration import NarratedGenerator
 from .presentation import Generator, Presentation
+from .english import counted
 from .progress import progress
 from .subdivision_map import extended_subdivision, reduction
 from .words import Word
@@ -44,11 +45,6 @@ from .words import Word
 
 class BraidGroupError(ValueError):
     """A braid group that cannot be computed as asked (empty space, bad input)."""
-
-
-def _n(count: int, word: str, plural: str | None = None) -> str:
-    """``1 robot``, ``2 robots``: messages and traces count in plain English."""
-    return f"{count} {word if count == 1 else (plural or word + 's')}"
 
 
 def _without_gc(f):
@@ -107,7 +103,7 @@ def braid_group(graph: Graph, n: int, discrete: bool = False, method: str = "kur
     H, order, notes = _prepare(graph, n, discrete, order)
     ubase = normalize_config(H, base) if base is not None else None
     if ubase is not None and len(ubase) != n:
-        raise BraidGroupError(f"the base configuration has {_n(len(ubase), 'robot')}, not {n}")
+        raise BraidGroupError(f"the base configuration has {counted(len(ubase), 'robot')}, not {n}")
     smap = reduction(H, n, order) if reduce_subdivision else None
     if smap is None:
         return _narrated(_engine_presentation(H, n, order, ubase, simplify_factors, notes))
@@ -232,7 +228,7 @@ def pure_braid_group(graph: Graph, n: int, discrete: bool = False, method: str =
     if base is not None:
         pos = normalize_config(H, base, ordered=True)
         if len(pos) != n:
-            raise BraidGroupError(f"the base configuration has {_n(len(pos), 'robot')}, not {n}")
+            raise BraidGroupError(f"the base configuration has {counted(len(pos), 'robot')}, not {n}")
     smap = reduction(H, n, order) if reduce_subdivision else None
     if smap is None:
         return _narrated(_ordered_presentation(H, n, order, pos, simplify_factors, notes))
@@ -286,11 +282,11 @@ def _prepare(graph: Graph, n: int, discrete: bool, order):
         H, extended = _subdivision(graph, n)
         if extended:
             notes.append(f"topological B_{n}: computed on a sufficient subdivision that extends the "
-                         f"one of the graph it was built from ({_n(H.num_vertices, 'vertex', 'vertices')}, "
-                         f"{_n(H.num_edges, 'edge')}; MATH.md 2), so the engine's memo is reused")
+                         f"one of the graph it was built from ({counted(H.num_vertices, 'vertex', 'vertices')}, "
+                         f"{counted(H.num_edges, 'edge')}; MATH.md 2), so the engine's memo is reused")
         else:
             notes.append(f"topological B_{n}: computed on the smallest sufficient subdivision "
-                         f"({_n(H.num_vertices, 'vertex', 'vertices')}, {_n(H.num_edges, 'edge')}; "
+                         f"({counted(H.num_vertices, 'vertex', 'vertices')}, {counted(H.num_edges, 'edge')}; "
                          f"MATH.md 2)")
     elif not discrete:
         notes.append(f"topological B_{n}: the graph is already sufficiently subdivided")
@@ -305,7 +301,7 @@ def _prepare(graph: Graph, n: int, discrete: bool, order):
         within = {j: i for i, j in enumerate(default_order(H))}
         order = sorted(range(H.num_edges), key=lambda j: (rank[H.origin[j]], within[j]))
     if n > H.num_vertices:
-        raise BraidGroupError(f"UD(G, {n}) is empty: {_n(n, 'robot')} need{'s' if n == 1 else ''} "
+        raise BraidGroupError(f"UD(G, {n}) is empty: {counted(n, 'robot')} need{'s' if n == 1 else ''} "
                               f"{n} distinct {'vertex' if n == 1 else 'vertices'}, but the graph "
                               f"has {H.num_vertices}")
     return H, order, notes
@@ -426,14 +422,8 @@ def _otrace(E, top) -> list[str]:
             S = big[0].raw if not hasattr(big[0], "node") else big[0]
         for T in chain[::-1]:
             N = T.node
-            lines.append(f"edge {N.e} ({G.name(N.u)} - {G.name(N.v)}), {_n(T.k, 'robot')} on "
-                         f"{_n(len(T.vset), 'vertex', 'vertices')}: {T.kind}; "
-                         f"{_n(T.info['vertex_spaces'], 'vertex space')}, "
-                         f"{_n(T.info['edge_spaces'], 'edge space')}; "
-                         f"+{_n(T.info['stable_letters'], 'stable letter')}, "
-                         f"+{_n(T.info['cylinder_relators'], 'cylinder relator')}; "
-                         f"now {_n(len(T.gens), 'generator')}, {_n(len(T.rels), 'relator')}")
-    lines.append(f"{_n(len(E.nodes), 'ordered subproblem')}, {_n(len(E.osubs), 'component')} memoized")
+            lines.append(_step_line(N.e, G.name(N.u), G.name(N.v), T))
+    lines.append(f"{counted(len(E.nodes), 'ordered subproblem')}, {counted(len(E.osubs), 'component')} memoized")
     return lines
 
 
@@ -494,6 +484,17 @@ def _top(E: Engine, n: int, ubase, notes: list[str]):
     return Product(E, [E.sub(vs, es, t) for t, (vs, es) in zip(dist, comps) if t])
 
 
+def _step_line(e: int, u: str, v: str, T) -> str:
+    """The trace line of one engine step: edge e = (u, v) added to a subproblem T."""
+    return (f"edge {e} ({u} - {v}), {counted(T.k, 'robot')} on "
+            f"{counted(len(T.vset), 'vertex', 'vertices')}: {T.kind}; "
+            f"{counted(T.info['vertex_spaces'], 'vertex space')}, "
+            f"{counted(T.info['edge_spaces'], 'edge space')}; "
+            f"+{counted(T.info['stable_letters'], 'stable letter')}, "
+            f"+{counted(T.info['cylinder_relators'], 'cylinder relator')}; "
+            f"now {counted(len(T.gens), 'generator')}, {counted(len(T.rels), 'relator')}")
+
+
 def _trace(E: Engine, top) -> list[str]:
     G = E.graph
     lines = []
@@ -502,19 +503,12 @@ def _trace(E: Engine, top) -> list[str]:
         chain = E.root_chain(S)
         for T in chain:
             if not isinstance(T, SplitSub):
-                lines.append(f"start: {_n(T.k, 'robot')} on {_n(len(T.vset), 'vertex', 'vertices')}, "
-                             f"{_n(len(T.eset), 'edge')}: {T.kind}, {_n(len(T.gens), 'generator')}")
+                lines.append(f"start: {counted(T.k, 'robot')} on {counted(len(T.vset), 'vertex', 'vertices')}, "
+                             f"{counted(len(T.eset), 'edge')}: {T.kind}, {counted(len(T.gens), 'generator')}")
                 continue
             u, v = G.name(T.u), G.name(T.v)
-            lines.append(
-                f"edge {T.e} ({u} - {v}), {_n(T.k, 'robot')} on "
-                f"{_n(len(T.vset), 'vertex', 'vertices')}: {T.kind}; "
-                f"{_n(T.info['vertex_spaces'], 'vertex space')}, "
-                f"{_n(T.info['edge_spaces'], 'edge space')}; "
-                f"+{_n(T.info['stable_letters'], 'stable letter')}, "
-                f"+{_n(T.info['cylinder_relators'], 'cylinder relator')}; "
-                f"now {_n(len(T.gens), 'generator')}, {_n(len(T.rels), 'relator')}")
-    lines.append(f"{_n(len(E.subs), 'subproblem')} memoized")
+            lines.append(_step_line(T.e, u, v, T))
+    lines.append(f"{counted(len(E.subs), 'subproblem')} memoized")
     return lines
 
 

@@ -37,6 +37,7 @@ from scipy.optimize import linear_sum_assignment
 from scipy.sparse.csgraph import breadth_first_order, connected_components, dijkstra, shortest_path
 
 from .blockcut import _adjacency_from_arrays, extreme_in_component, extreme_mask, mask_adjacency
+from .english import counted
 from .graph import Graph, GraphError
 from .motion import Motion
 from .progress import progress, track
@@ -129,10 +130,10 @@ def _indices(graph: Graph, config: Iterable, what: str) -> list[int]:
 def _check_problem(graph: Graph, start: Iterable, goal: Iterable) -> tuple[_Net, list[int], list[int]]:
     start, goal = list(start), list(goal)
     if len(start) != len(goal):
-        raise PlanningError(f"{len(start)} robots at the start but {len(goal)} at the goal")
+        raise PlanningError(f"{counted(len(start), 'robot')} at the start but {len(goal)} at the goal")
     if len(start) > graph.num_vertices:
-        raise PlanningError(f"too many robots: {len(start)} robots but the graph has only "
-                            f"{graph.num_vertices} vertices")
+        raise PlanningError(f"too many robots: {counted(len(start), 'robot')} but the graph has only "
+                            f"{counted(graph.num_vertices, 'vertex', 'vertices')}")
     S = _indices(graph, start, "start")
     T = _indices(graph, goal, "goal")
     net = _net(graph)
@@ -144,7 +145,7 @@ def _check_problem(graph: Graph, start: Iterable, goal: Iterable) -> tuple[_Net,
             c = int(bad[0])
             v = graph.name(int(np.flatnonzero(net.labels == c)[0]))
             raise PlanningError(f"robots per component differ: the component of {v!r} holds "
-                                f"{cs[c]} robots at the start but {ct[c]} at the goal")
+                                f"{counted(int(cs[c]), 'robot')} at the start but {ct[c]} at the goal")
     return net, S, T
 
 

@@ -22,6 +22,7 @@ import re
 from dataclasses import dataclass
 from typing import Any, Callable, Iterable, Sequence
 
+from .english import counted, vertices_and_edges
 from .words import Word, cyclic_reduce, syllables
 
 FORMAT = "braidlang-presentation/1"
@@ -246,8 +247,9 @@ class Presentation:
         gens = [self._generators[i] for i in kept]
         names = tuple(g.name for g in gens)
         subst = [w.with_names(names) for w in subst]
-        line = (f"simplified: {self.num_generators} generators, {self.num_relators} relators, "
-                f"length {self.total_length()} -> {len(gens)} generators, {len(new_rels)} relators, "
+        line = (f"simplified: {counted(self.num_generators, 'generator')}, "
+                f"{counted(self.num_relators, 'relator')}, length {self.total_length()} -> "
+                f"{counted(len(gens), 'generator')}, {counted(len(new_rels), 'relator')}, "
                 f"length {sum(len(r) for r in new_rels)}")
         P = Presentation(gens, new_rels, graph=self.graph, robots=self.robots, ordered=self.ordered,
                          base=self.base, rewriter=self.rewriter, trace=self.trace + [line],
@@ -275,7 +277,7 @@ class Presentation:
         if self.graph is not None:
             what = "ordered" if self.ordered else "unordered"
             lines.append(f"{self.robots} {what} robot{'s' if self.robots != 1 else ''} on a graph with "
-                         f"{self.graph.num_vertices} vertices and {self.graph.num_edges} edges"
+                         f"{vertices_and_edges(self.graph.num_vertices, self.graph.num_edges)}"
                          + (f", base {list(self.base)}" if self.base is not None else ""))
         if self.method:
             lines.append(f"method: {self.method}")

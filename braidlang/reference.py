@@ -33,6 +33,7 @@ from collections import deque
 from typing import Iterable
 
 from .configuration_space import ConfigurationSpace, TwoSkeleton
+from .english import counted
 from .graph import Graph
 from .motion import Motion, MotionError
 from .presentation import Generator, Presentation
@@ -167,7 +168,7 @@ def cube_presentation(graph: Graph, n: int, ordered: bool = False, base: Iterabl
     trace = [f"cube complex: component of {[names[v] for v in R.base]} in {kind}(G, {n}) has "
              f"{len(S.configs)} configurations, {S.num_cells} 1-cells, {R.num_squares} squares",
              f"collapsed {R.collapsed} free faces; spanning tree of {len(S.configs) - 1} 1-cells; "
-             f"{len(gens)} generators, {len(R.relators)} relators"]
+             f"{counted(len(gens), 'generator')}, {counted(len(R.relators), 'relator')}"]
     P = Presentation(gens, R.relators, graph=graph, robots=n, ordered=ordered,
                      base=tuple(names[v] for v in R.base), rewriter=R.rewrite, trace=trace,
                      method="cube", notes=R)

@@ -44,6 +44,7 @@ import re
 from bisect import bisect_left
 from typing import Iterable, Sequence
 
+from .english import counted
 from .graph import Graph, Step, subdivision_names
 from .motion import Motion
 
@@ -386,8 +387,9 @@ class SubdivisionMap:
         def rewriter(loop: Motion):
             return small.rewrite(self.compress(loop))
 
-        line = note or (f"computed on a smaller subdivision ({self.small.num_vertices} vertices, "
-                        f"{self.small.num_edges} edges) and carried across (MATH.md 2)")
+        line = note or (f"computed on a smaller subdivision ("
+                        f"{counted(self.small.num_vertices, 'vertex', 'vertices')}, "
+                        f"{counted(self.small.num_edges, 'edge')}) and carried across (MATH.md 2)")
         trace = list(P.trace)
         trace.insert(1 if trace else 0, line)
         notes = dict(P.notes) if isinstance(P.notes, dict) else {}

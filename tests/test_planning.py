@@ -253,7 +253,7 @@ def test_disconnected_plans_per_component():
 @pytest.mark.parametrize("start, goal, words", [
     (["a", "z"], ["b", "c"], "unknown vertex 'z'"),
     (["a", "a"], ["b", "c"], "repeated vertex 'a'"),
-    (["a"], ["b", "c"], "1 robots at the start but 2"),
+    (["a"], ["b", "c"], "1 robot at the start but 2"),
     (["a", "b"], ["c", "x"], "robots per component differ"),
     (["a", "b", "c", "x", "y", "a"], ["a", "b", "c", "x", "y", "b"], "too many robots"),
 ])

@@ -18,6 +18,8 @@ from __future__ import annotations
 from fractions import Fraction
 from typing import Any, Callable, Iterator
 
+from ..english import vertices_and_edges
+
 
 class _FailType:
     __slots__ = ()
@@ -426,7 +428,7 @@ def _display_presentation(P, limit: int = 4) -> str:
     if getattr(P, "graph", None) is not None:
         what = "ordered" if P.ordered else "unordered"
         lines.append(f"{P.robots} {what} robot{'s' if P.robots != 1 else ''} on a graph with "
-                     f"{P.graph.num_vertices} vertices and {P.graph.num_edges} edges"
+                     f"{vertices_and_edges(P.graph.num_vertices, P.graph.num_edges)}"
                      + (f", base {view(list(P.base))}" if P.base is not None else ""))
     names = generator_names(P)
     for name, g in zip(names, P.generators):
