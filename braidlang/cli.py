@@ -46,12 +46,19 @@ options:
   -i, --interactive  after the scripts and -e, start the REPL in the same session
   --json             print results as JSON, one object per line: the value of each
                      statement of -e ending in ';', and each script's final value
-  --no-file-access   forbid Read, Export and Test (for untrusted input)
+  --no-file-access   forbid the builtins that read or write files (for untrusted
+                     input): Read, Import, ImportEdgeList, Export, PrintTo,
+                     AppendTo, Draw, Animate, GeneratorSheet and Test
   --max-steps N      stop evaluation after N steps
   --max-seconds S    stop evaluation after S seconds
   --version          print the version and exit
   -h, --help         print this help and exit
 """
+
+
+#: After a usage error: one line that says where the options are (the whole
+#: help would bury the message, as argparse and GNU tools know).
+SEE_HELP = "see 'braidlang --help' for the options"
 
 
 class UsageError(Exception):
@@ -239,6 +246,10 @@ def _run_jobs(options: Options, watch, session) -> int:
             if _stdout_is_broken():  # `braidlang ... | head`: the reader left; say nothing
                 return 1
             print(e.formatted(), file=sys.stderr)
+            if kind == "file" and arg.endswith(".tst") and e.file == name:
+                # a transcript's prompts and outputs are not statements
+                print(f"braidlang: {arg} is a transcript: run it with braidlang --test {arg}",
+                      file=sys.stderr)
             return 130 if watch.hit else 1
         if getattr(session, "quit_requested", False):
             break
@@ -351,7 +362,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         options = parse_args(argv)
     except UsageError as e:
-        print(f"braidlang: {e}\n{USAGE}", file=sys.stderr, end="")
+        print(f"braidlang: {e}\n{SEE_HELP}", file=sys.stderr)
         return 2
     if options.help:
         print(USAGE, end="")
@@ -363,7 +374,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         if options.test:
             if not options.jobs:
-                print("braidlang: --test needs transcript files", file=sys.stderr)
+                print(f"braidlang: --test needs transcript files\n{SEE_HELP}", file=sys.stderr)
                 return 2
             return run_tests([arg for _, arg in options.jobs], options)
         from . import repl

@@ -14,6 +14,25 @@ x := 1 y;
 from __future__ import annotations
 
 
+#: A deep stack (the recursion trap's 2000 frames) shows only its innermost
+#: and outermost "called from" lines, as GAP's backtrace does.
+STACK_HEAD = 5
+STACK_TAIL = 5
+
+
+def shown_stack(stack: list[str]) -> list[str]:
+    """The "called from" lines to print: all of them, or the first and last few
+    around a line that counts the others.
+
+    >>> shown_stack([f"called from f{i}" for i in range(20)])[4:7]
+    ['called from f4', '... 10 more calls ...', 'called from f15']
+    """
+    if len(stack) <= STACK_HEAD + STACK_TAIL + 1:
+        return list(stack)
+    hidden = len(stack) - STACK_HEAD - STACK_TAIL
+    return stack[:STACK_HEAD] + [f"... {hidden} more calls ..."] + stack[-STACK_TAIL:]
+
+
 class BraidlangError(Exception):
     """A braidlang error with its position.
 
@@ -45,7 +64,8 @@ class BraidlangError(Exception):
 
     def formatted(self) -> str:
         """``FILE:LINE:COLUMN: error: MESSAGE``, the source line, a caret under
-        the span, then the "called from" frames."""
+        the span, then the "called from" frames (a long stack shortened, see
+        :func:`shown_stack`; ``stack`` keeps them all)."""
         head = f"{self.file}:{self.line}:{self.column}: error: {self.message}"
         lines = [head]
         if self.source_line is not None and self.line > 0:
@@ -59,7 +79,7 @@ class BraidlangError(Exception):
             # keep tabs so the caret lines up under the source in a terminal
             pad = "".join(c if c == "\t" else " " for c in src[:start - 1])
             lines.append(pad + "^" * max(width, 1))
-        lines.extend(self.stack)
+        lines.extend(shown_stack(self.stack))
         return "\n".join(lines)
 
     def __str__(self) -> str:

@@ -295,7 +295,7 @@ def test_usage_errors(argv, message, capsys):
     from braidlang.cli import main
     assert main(argv) == 2
     err = capsys.readouterr().err
-    assert err.startswith(f"braidlang: {message}\nusage: braidlang")
+    assert err == f"braidlang: {message}\nsee 'braidlang --help' for the options\n"
 
 
 def test_test_needs_files_and_finds_none_in_an_empty_folder(tmp_path, capsys):

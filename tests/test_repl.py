@@ -1,6 +1,7 @@
 """The REPL: one entry's output, the pipe mode, prompt-toolkit through pipe input, a real pty."""
 from __future__ import annotations
 
+import contextlib
 import io
 import os
 import sys
@@ -326,12 +327,26 @@ class Terminal:
         raise AssertionError("the REPL did not exit")
 
 
-def test_repl_on_a_pseudo_terminal(tmp_path):
+@contextlib.contextmanager
+def repl_terminal(tmp_path):
+    """braidlang's REPL on a pseudo-terminal (a fresh home, no history
+    variable), killed if the test fails while driving it."""
     env = dict(os.environ, HOME=str(tmp_path), PYTHONPATH=ROOT, TERM="xterm", XDG_CACHE_HOME=CACHE)
     env.pop("BRAIDLANG_HISTORY", None)
     env.pop("PROMPT_TOOLKIT_NO_CPR", None)
     term = Terminal([sys.executable, "-m", "braidlang"], env, str(tmp_path))
     try:
+        yield term
+    except BaseException:
+        try:
+            os.kill(term.pid, 9)
+        except OSError:
+            pass
+        raise
+
+
+def test_repl_on_a_pseudo_terminal(tmp_path):
+    with repl_terminal(tmp_path) as term:
         term.expect_exact(PTY_PROMPT)
         term.send("y := 6 *\r")
         term.expect_exact(">")
@@ -360,16 +375,26 @@ def test_repl_on_a_pseudo_terminal(tmp_path):
         term.expect_exact(PTY_PROMPT)
         term.send("\x04")  # Ctrl-D
         status = term.wait()
-    except BaseException:
-        try:
-            os.kill(term.pid, 9)
-        except OSError:
-            pass
-        raise
     assert status == 0
     assert "CPR" not in term.seen  # the terminal answered: no warning
     hist = (tmp_path / ".braidlang_history").read_text()
     assert "+y := 6 *\n+7;" in hist and "+yy_long + 1;" in hist
+
+
+def test_ctrl_c_on_a_terminal_names_the_call_that_was_running(tmp_path):
+    # the stdlib (Grid) loads inside this entry: the error was placed in families.brd
+    with repl_terminal(tmp_path) as term:
+        term.expect_exact(PTY_PROMPT)
+        term.send("B := BraidGroup(Grid(6,6), 4);\r")
+        term.expect_exact("4")
+        time.sleep(1.0)
+        term.send("\x03")
+        term.expect(r":1:6: error: interrupted")
+        term.expect_exact(PTY_PROMPT)
+        assert "families.brd" not in term.seen
+        term.send("\x04")
+        status = term.wait()
+    assert status == 0
 
 
 # --- properties ------------------------------------------------------------------

@@ -135,6 +135,35 @@ class Interpreter:
                               end_line=span.end_line, end_column=span.end_column,
                               source_line=self.source_line(span), stack=self.stack_text())
 
+    def stop_error(self, e: BaseException, node: A.Node | None, *, walk: bool = True,
+                   call_frame: bool = False) -> BraidlangError | None:
+        """The error for a Ctrl-C (KeyboardInterrupt) or the session's time-limit
+        alarm; None for any other exception.
+
+        Both land in whatever Python code runs, so the innermost catcher (a
+        builtin call, a function call or the top-level statement) turns them
+        into an error while ``self.stack`` still holds the "called from"
+        frames.  The place is the deepest node the evaluator was working on
+        below the catcher (``walk``), else ``node``.  ``call_frame``: the
+        catcher is a function call, ``node`` its call site and the top frame
+        of the stack (so not a caller when the error is placed there).
+        """
+        if isinstance(e, Exception):  # errors pass through every frame: keep them cheap
+            return None
+        if isinstance(e, KeyboardInterrupt):
+            msg = "interrupted"
+        else:
+            from ..session import _Timeout  # late: the session module imports this one
+            if not isinstance(e, _Timeout):
+                return None
+            msg = f"time limit exceeded ({self.session.max_seconds} s)"
+        tb = e.__traceback__
+        inner = _innermost_node(tb.tb_next if call_frame and tb is not None else tb) if walk else None
+        err = self.error(inner or node, msg)
+        if inner is None and call_frame:
+            err.stack = err.stack[1:]
+        return err
+
     def tick(self, node: A.Node) -> None:
         self.steps += 1
         if self.interrupted:
@@ -151,12 +180,18 @@ class Interpreter:
         statement or assignment (NO_VALUE for the others)."""
         self.current = stmt
         self.frame = None
-        self.tick(stmt)
-        if isinstance(stmt, A.ExprStmt):
-            return self.code(stmt.expr)()
-        if isinstance(stmt, A.Assign):
-            return self.ex_assign(stmt, want_value=True)
-        sig = self.code_stmt(stmt)()
+        try:
+            self.tick(stmt)
+            if isinstance(stmt, A.ExprStmt):
+                return self.code(stmt.expr)()
+            if isinstance(stmt, A.Assign):
+                return self.ex_assign(stmt, want_value=True)
+            sig = self.code_stmt(stmt)()
+        except BaseException as e:  # Ctrl-C, the time limit: see stop_error
+            err = self.stop_error(e, stmt)
+            if err is None:
+                raise
+            raise err from None
         if sig is not None:
             self._stray_signal(sig, stmt)
         return NO_VALUE
@@ -677,7 +712,17 @@ class Interpreter:
         b = self.builtins.get(name)
         if b is not None:
             return b
-        if self.session._autoload(name, node):
+        current = self.current
+        try:
+            loaded = self.session._autoload(name, node)
+        except BaseException as e:  # stopped while loading: the user's name, not a stdlib line
+            err = self.stop_error(e, node, walk=False)
+            if err is None:
+                raise
+            raise err from None
+        finally:
+            self.current = current  # loading ran the stdlib's statements
+        if loaded:
             v = self.globals.get(name, UNBOUND)
             if v is not UNBOUND:
                 return v
@@ -1059,6 +1104,11 @@ class Interpreter:
             if sig.kind == _QUIT:
                 raise self.error(sig.node, "'quit' is only allowed at the top level")
             raise self.error(sig.node, f"'{sig.kind}' outside a loop")
+        except BaseException as e:  # Ctrl-C, the time limit: see stop_error
+            err = self.stop_error(e, node, call_frame=True)
+            if err is None:
+                raise
+            raise err from None
         finally:
             self.stack.pop()
             self.frame = saved
@@ -1086,8 +1136,6 @@ class Interpreter:
                 res = f.func(*args)
         except BraidlangError:
             raise
-        except (KeyboardInterrupt, SystemExit):
-            raise
         except RecursionError:
             raise self.error(node, "recursion too deep") from None
         except LanguageError as e:
@@ -1103,6 +1151,11 @@ class Interpreter:
         except Exception as e:
             msg = str(e) or type(e).__name__
             raise self.error(node, f"{f.name}: {msg}") from None
+        except BaseException as e:  # Ctrl-C, the time limit (stopped in library code); SystemExit passes
+            err = self.stop_error(e, node, walk=False)
+            if err is None:
+                raise
+            raise err from None
         finally:
             self.call_node = saved
         if res is None:
@@ -1231,6 +1284,27 @@ class Interpreter:
             except GraphError as e:
                 raise self.error(st, str(e)) from None
         return G
+
+
+_NODE_LOCALS = ("node", "s0", "s", "st", "stmt")  # what the evaluator calls the node it runs
+
+
+def _innermost_node(tb) -> A.Node | None:
+    """The node of the deepest evaluator frame in a traceback (None if none has one).
+
+    Only the catcher's own evaluation is below it: a builtin or function call
+    deeper down has turned the exception into an error already.
+    """
+    found = None
+    while tb is not None:
+        loc = tb.tb_frame.f_locals
+        for name in _NODE_LOCALS:
+            n = loc.get(name)
+            if isinstance(n, A.Node) and n.span.line > 0:
+                found = n
+                break
+        tb = tb.tb_next
+    return found
 
 
 def _is_num(v) -> bool:

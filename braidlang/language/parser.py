@@ -423,7 +423,20 @@ class _ToAST(Transformer):
 
     @v_args(meta=True)
     def attr(self, meta, children):
-        return A.Attr(self._span(meta), children[0], children[1])
+        span = self._span(meta)
+        if isinstance(children[0], A.Int) and children[1].isdigit():
+            self._check_decimal(span)
+        return A.Attr(span, children[0], children[1])
+
+    def _check_decimal(self, span: A.Span) -> None:
+        """``1.5`` lexes as the integer 1, '.', the component name 5: no record
+        access was meant there, so say what the language has instead."""
+        if self.lines is None or span.line != span.end_line or not 1 <= span.line <= len(self.lines):
+            return
+        text = self.lines[span.line - 1][span.column - 1:span.end_column - 1]
+        if _DECIMAL.fullmatch(text):
+            raise _SyntaxAt(f"decimal numbers are not part of the language: write {_exact(text)} "
+                            "(numbers are exact integers and rationals)", span)
 
     @v_args(meta=True)
     def dynattr(self, meta, children):
@@ -458,6 +471,16 @@ class _ToAST(Transformer):
     step_add_vertex = _step("add_vertex")
 
     del _bin, _cmp, _step
+
+
+_DECIMAL = re.compile(r"[0-9]+\.[0-9]+")
+
+
+def _exact(decimal: str) -> str:
+    """The exact number of a decimal as braidlang writes it: "1.5" -> "3/2"."""
+    from fractions import Fraction
+    q = Fraction(decimal)
+    return str(q.numerator) if q.denominator == 1 else f"{q.numerator}/{q.denominator}"
 
 
 class _SyntaxAt(Exception):
@@ -561,16 +584,27 @@ def _syntax_error(source: str, file: str, err: UnexpectedInput) -> BraidlangErro
         tok = err.token
         err.expected = _expected(err)
         if tok.type == "$END":
+            # just after the last character: a caret on an empty line past the
+            # end of the file would show nothing
             lines = source.splitlines() or [""]
             line = len(lines)
-            col = len(lines[-1]) + 1
-            if source.endswith("\n"):
-                line, col = line + 1, 1
+            while line > 1 and not lines[line - 1].strip():
+                line -= 1
+            col = len(lines[line - 1].rstrip()) + 1
             msg = f"expected {describe_expected(err.expected)} but found end of input"
+            opener = _unclosed(err)
+            if opener is not None:
+                msg += (f" (the '{opener}' at line {opener.line}, column {opener.column} "
+                        f"is not closed by '{_CLOSERS[opener.type]}')")
             return BraidlangError(msg, file=file, line=line, column=col,
                                   source_line=_source_line(source, line))
         msg = f"expected {describe_expected(err.expected)} but found {_found(tok)}"
-        hint = _hint(source, tok)
+        hint = _hint(source, tok, err.expected)
+        opener = _unclosed(err)
+        if not hint and opener is not None and opener.type == "GRAPH" and "END" in err.expected \
+                and _starts_statement(source, tok):
+            # a graph block holds only steps: a statement there is the usual sign
+            hint = f"is the 'graph' at line {opener.line}, column {opener.column} missing its 'end'?"
         if hint:
             msg += f" ({hint})"
         return BraidlangError(msg, file=file, line=tok.line, column=tok.column,
@@ -596,13 +630,56 @@ def _syntax_error(source: str, file: str, err: UnexpectedInput) -> BraidlangErro
                           source_line=_source_line(source, line))
 
 
+_CLOSERS = {"FUNCTION": "end", "GRAPH": "end", "IF": "fi", "FOR": "od", "WHILE": "od",
+            "REPEAT": "until", "LPAR": ")", "LSQB": "]", "LBRACE": "}"}
+_CLOSED_BY = {"END": ("FUNCTION", "GRAPH"), "FI": ("IF",), "OD": ("FOR", "WHILE"),
+              "UNTIL": ("REPEAT",), "RPAR": ("LPAR",), "RSQB": ("LSQB",), "RBRACE": ("LBRACE",)}
+
+
+def _starts_statement(source: str, tok: Token) -> bool:
+    """Whether ``tok`` looks like the start of a statement (``x :=``, ``f(``, ``if``, ...)."""
+    if tok.type in _STMT_START:
+        return True
+    if tok.type != "NAME" and not tok.value.isalpha():
+        return False
+    rest = source[tok.end_pos:tok.end_pos + 40].lstrip()
+    return rest.startswith((":=", "("))
+
+
+def _unclosed(err: UnexpectedToken) -> Token | None:
+    """The innermost block or bracket still open when the input ended.
+
+    The parser's value stack holds what is not reduced yet: a finished block
+    or bracket is inside a subtree, so an opener left there without its
+    closer after it is open.
+    """
+    try:
+        stack = err.interactive_parser.parser_state.value_stack
+    except AttributeError:
+        return None
+    open_: list[Token] = []
+    for v in stack:
+        if not isinstance(v, Token):
+            continue
+        if v.type in _CLOSERS:
+            open_.append(v)
+        elif v.type in _CLOSED_BY and open_ and open_[-1].type in _CLOSED_BY[v.type]:
+            open_.pop()
+    return open_[-1] if open_ else None
+
+
 _CHAR_HINTS = {"!": "write <> for 'not equal' and 'not' for negation",
                "&": "write 'and'", "|": "write 'or'",
                "'": "strings are written in double quotes",
                "=": "write = to compare and := to assign"}
 
 
-def _hint(source: str, tok: Token) -> str:
+_COMPARISONS = {"=", "<>", "<", "<=", ">", ">=", "in"}
+# the text just before a token ends in a decimal: "1.5" (then 'e3'), "2." (then ';')
+_DECIMAL_BEFORE = re.compile(r"(?<![A-Za-z0-9_.])[0-9]*\.[0-9]*$")
+
+
+def _hint(source: str, tok: Token, expected: set[str] = frozenset()) -> str:
     """A word of advice for mistakes a GAP or Python user makes often."""
     pos = getattr(tok, "start_pos", None)
     if pos is None:
@@ -611,6 +688,15 @@ def _hint(source: str, tok: Token) -> str:
         return "write = to compare and := to assign"
     if tok.value == "^":
         return "'^' is not associative, as in GAP: write (a^b)^c or a^(b^c)"
+    if tok.value in _COMPARISONS and "PLUS" in expected and not expected & {"NAME", "NUMBER"}:
+        # a binary '+' fits, so an operand just ended: only a comparison before it
+        # keeps this one out
+        return "comparisons do not chain, as in GAP: write a < b and b < c"
+    m = _DECIMAL_BEFORE.search(source, 0, pos)
+    if (m and any(c.isdigit() for c in m.group())) \
+            or (tok.value == "." and source[pos + 1:pos + 2].isdigit()):  # ".5"
+        return "decimal numbers are not part of the language: numbers are exact integers and " \
+               "rationals, write 3/2 for 1.5"
     return ""
 
 
