@@ -337,18 +337,26 @@ class Session:
         f = self._stdlib().get(name)
         if f is None or f in self._loaded:
             return False
-        self._loaded.add(f)
-        self._exec_file(f.read_text(encoding="utf-8"), str(f), str(f), node,
-                        f"loading the standard library ({f.name})")
+        self._load(f, node)
         return True
 
     def load_stdlib(self) -> None:
         """Load every stdlib file now (normally they load when first used)."""
         for f in sorted(set(self._stdlib().values())):
             if f not in self._loaded:
-                self._loaded.add(f)
-                self._exec_file(f.read_text(encoding="utf-8"), str(f), str(f), None,
-                                f"loading the standard library ({f.name})")
+                self._load(f, None)
+
+    def _load(self, f: Path, node) -> None:
+        # marked first (a file may use its own names while it loads), unmarked
+        # if stopped part way (Ctrl-C, the time limit): the next use loads it
+        # again instead of finding its later functions unbound
+        self._loaded.add(f)
+        try:
+            self._exec_file(f.read_text(encoding="utf-8"), str(f), str(f), node,
+                            f"loading the standard library ({f.name})")
+        except BaseException:
+            self._loaded.discard(f)
+            raise
 
     # ----------------------------------------------------- Python interface
     def __getitem__(self, name: str) -> Any:

@@ -1,6 +1,7 @@
 """Where a Ctrl-C or a time limit stops, and how a deep stack is shown (QA items 1, 2)."""
 from __future__ import annotations
 
+import contextlib
 import io
 import os
 import signal
@@ -141,3 +142,46 @@ def test_a_short_stack_is_shown_whole():
     frames = [f"called from f{i}(...) at a.brd:{i}:1" for i in range(11)]
     assert shown_stack(frames) == frames
     assert shown_stack(frames + ["x"]) == frames[:5] + ["... 2 more calls ..."] + (frames + ["x"])[-5:]
+
+
+# --- files stopped part way ---------------------------------------------------
+
+def test_time_limit_in_a_read_file_names_its_line():
+    # stopped in the evaluator's own code at the file's top level, not in a call
+    s = slow_session(max_seconds=0.3)
+    with _tmp_file("x := 1;;\ny := 0;; while true do y := y + 1; od;\n") as path:
+        err = stop(s, f'Read("{path}");')
+    assert err.message == "time limit exceeded (0.3 s)"
+    assert (err.file, err.line) == (path, 2) and err.column >= 10
+    assert err.stack == [f'called from Read("{path}") at u.brd:1:1']
+    assert s.run("x;") == 1  # what the file did before the stop is kept
+
+
+def test_a_stdlib_file_stopped_while_it_loads_loads_again():
+    # Star's first use loads families.brd; stopped before Grid's definition, the
+    # file must not count as loaded (Grid was then unbound for the whole session)
+    s = Session()
+    tick, fired = s.interp.tick, []
+
+    def stop_in_the_middle(node):
+        if not fired and node.span.file.endswith("families.brd") and node.span.line >= 100:
+            fired.append(node.span.line)
+            raise KeyboardInterrupt
+        return tick(node)
+    s.interp.tick = stop_in_the_middle
+    err = stop(s, "T := Star(3);")
+    assert fired and err.message == "interrupted" and err.file == "u.brd"
+    s.run("G := Grid(2, 3);;")
+    assert s["G"].num_vertices == 6
+
+
+@contextlib.contextmanager
+def _tmp_file(text: str):
+    import tempfile
+    fd, path = tempfile.mkstemp(suffix=".brd")
+    try:
+        with os.fdopen(fd, "w") as f:
+            f.write(text)
+        yield path
+    finally:
+        os.unlink(path)
