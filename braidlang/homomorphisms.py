@@ -32,6 +32,7 @@ Homomorphisms *onto* G follow by Moebius inversion over the subgroup lattice:
 from __future__ import annotations
 
 from itertools import permutations
+from math import gcd
 from typing import Iterable, Sequence
 
 import numpy as np
@@ -307,7 +308,44 @@ def _eliminate(factors, order, dtype):
     return total
 
 
+def _is_cyclic(G: _FiniteGroup, H: list[int]) -> bool:
+    """Whether the subgroup H of G has an element of order |H|."""
+    for x in H:
+        k, y = 1, x
+        while y != G.e:
+            y = G.mult[y][x]
+            k += 1
+        if k == len(H):
+            return True
+    return False
+
+
+def _cyclic_into(m: int, n: int, rels: list[list[int]]) -> int:
+    """|Hom(<g_1..g_n | rels>, Z/m)| = |Hom(G_ab, Z/m)|: m for each free factor
+    of the abelianization and gcd(d, m) for each invariant factor d.  Counting
+    as for any target took seconds on a 12-generator, 41-relator presentation
+    (Z/2: 6.8 s) for what the exponent sums decide at once.
+
+    >>> _cyclic_into(2, 2, [[1, 1, 2, -1]])   # <a, b | a^2 b a^-1> = Z: two maps
+    2
+    """
+    from .abelian import smith_invariants
+    rows = []
+    for r in rels:
+        row: dict[int, int] = {}
+        for x in r:
+            row[abs(x) - 1] = row.get(abs(x) - 1, 0) + (1 if x > 0 else -1)
+        rows.append(row)
+    d, free = smith_invariants(rows, n)
+    total = m ** free
+    for x in d:
+        total *= gcd(x, m)
+    return total
+
+
 def _count_into(G: _FiniteGroup, H: list[int], n: int, rels: list[list[int]]) -> int:
+    if _is_cyclic(G, H):  # abelian: only the abelianization matters
+        return _cyclic_into(len(H), n, rels)
     total = 1
     h = len(H)
     for gens, crels in _components(n, rels):

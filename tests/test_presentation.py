@@ -229,6 +229,28 @@ def test_backtracking_fallback_agrees(case):
         H.MAX_TABLE = old
 
 
+Z4 = [tuple((i + k) % 4 for i in range(4)) for k in range(4)]
+Z6 = [tuple((i + k) % 6 for i in range(6)) for k in range(6)]
+
+
+@settings(max_examples=60, deadline=None)
+@given(homomorphism_cases, st.sampled_from([Z4, Z6]), st.booleans())
+def test_cyclic_targets_count_from_the_abelianization(case, target, onto):
+    # Z/4 and Z/6 as permutation groups, and their cyclic subgroups in the
+    # Moebius sum: the exponent-sum count against brute force and against the
+    # count the other targets get (the cyclic shortcut switched off)
+    import braidlang.homomorphisms as H
+    n, rels = case
+    fast = H.count_homomorphisms(n, rels, target, onto=onto)
+    assert fast == _brute_homs(n, rels, target, onto)
+    old = H._is_cyclic
+    H._is_cyclic = lambda G, sub: False
+    try:
+        assert H.count_homomorphisms(n, rels, target, onto=onto) == fast
+    finally:
+        H._is_cyclic = old
+
+
 def test_homomorphism_counts_of_known_groups():
     from braidlang.homomorphisms import count_homomorphisms
     # a right-angled Artin group on 15 generators with 30 commuting pairs:
