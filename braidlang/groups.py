@@ -16,7 +16,12 @@ default) runs the edge-by-edge engine (:mod:`braidlang.engine`);
 For a disconnected G, ``UD(G, n)`` has one component per distribution of the
 robots over G's components: the component of ``base`` is computed when a base
 configuration is given, otherwise the distribution that fills G's components
-in order (each with as many robots as fit), and the trace says which.
+in order (each with as many robots as fit), and the trace says which.  In a
+topological group the components are those of the subdivided graph, so a
+component with an edge takes any number of robots and only an isolated vertex
+is full with one: ``braid_group(G, 3)`` for a path and a theta puts all three
+robots on the path, ``discrete=True`` two on the path's two vertices and one on
+the theta.
 
 >>> from braidlang.families import star
 >>> B = braid_group(star(3), 2)
