@@ -31,6 +31,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from .english import counted
 from .motion import Motion, MotionError
 
 MAX_CELLS: int | None = None  # no limit: the Morse complex is small where UD(G, n) is not
@@ -118,7 +119,8 @@ def verify(presentation, *, max_cells: int | None = MAX_CELLS, method: str = "mo
                                 f"{list(P.base)}")
     loops_ok = not problems
     report.add("generators are loops at the base", loops_ok,
-               f"all {len(gens)} generator motions are valid loops at {list(P.base or ())}"
+               (f"the generator motion is a valid loop at {list(P.base or ())}" if len(gens) == 1 else
+                f"all {len(gens)} generator motions are valid loops at {list(P.base or ())}")
                if loops_ok else "; ".join(problems[:5]) + (" ..." if len(problems) > 5 else ""))
     if not loops_ok:
         report.add("relators are null-homotopic", False, "skipped: the generators are not loops at the base")
@@ -159,7 +161,8 @@ def verify(presentation, *, max_cells: int | None = MAX_CELLS, method: str = "mo
         if not Pile(graph).extend(reduced).is_empty():
             bad.append(f"relator {r_i + 1} ({r}) is not null-homotopic")
     report.add("relators are null-homotopic", not bad,
-               f"all {P.num_relators} relators are null-homotopic as motions" if not bad
+               ("the relator is null-homotopic as a motion" if P.num_relators == 1 else
+                f"all {P.num_relators} relators are null-homotopic as motions") if not bad
                else "; ".join(bad[:5]) + (" ..." if len(bad) > 5 else ""))
 
     # 3. abelianization = H_1 through the motions
@@ -177,11 +180,11 @@ def verify(presentation, *, max_cells: int | None = MAX_CELLS, method: str = "mo
     gen_ok = H.generated_by(motions)
     if method == "morse":
         c0, c1, c2 = H.num_critical
-        source = (f"the Morse complex ({c0} critical configurations, {c1} critical 1-cells, "
-                  f"{c2} critical squares)")
+        source = (f"the Morse complex ({counted(c0, 'critical configuration')}, "
+                  f"{counted(c1, 'critical 1-cell')}, {counted(c2, 'critical square')})")
     else:
-        source = (f"the chain complex ({H.num_configs} configurations, {H.num_cells} 1-cells, "
-                  f"{H.num_squares} squares)")
+        source = (f"the chain complex ({counted(H.num_configs, 'configuration')}, "
+                  f"{counted(H.num_cells, '1-cell')}, {counted(H.num_squares, 'square')})")
     detail = (f"H_1 = {_describe_invariants(H.invariants)} from {source}; the abelianization is "
               f"{_describe_invariants(inv_p)}" + ("" if same else f", not {_describe_invariants(H.invariants)}")
               + ("; the generators' classes generate H_1" if gen_ok
