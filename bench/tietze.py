@@ -25,7 +25,7 @@ from collections import deque
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), ".."))
 
 from braidlang import families  # noqa: E402
-from braidlang.abelian import abelian_invariants  # noqa: E402
+from braidlang.abelian import abelian_invariants, exponent_rows  # noqa: E402
 from braidlang.tietze import simplify  # noqa: E402
 from braidlang.words import Word  # noqa: E402
 
@@ -75,16 +75,6 @@ def cube_presentation(G, n: int) -> tuple[int, list[list[int]]]:
             rels.append(letter(k, S | {x}, 1) + letter(f, S | {v}, 1)
                         + letter(k, S | {y}, -1) + letter(f, S | {u}, -1))
     return len(gen), rels
-
-
-def exponent_rows(n: int, rels) -> list[dict[int, int]]:
-    rows = []
-    for r in rels:
-        d: dict[int, int] = {}
-        for x in r:
-            d[abs(x) - 1] = d.get(abs(x) - 1, 0) + (1 if x > 0 else -1)
-        rows.append(d)
-    return rows
 
 
 def _sympy_worker(n, rels, q):
@@ -141,15 +131,15 @@ def main() -> None:
         t = time.process_time()  # CPU time: the machine may be shared
         new, kept, subst = simplify(ng, rels)
         dt = time.process_time() - t
-        inv0 = abelian_invariants(ng, exponent_rows(ng, rels))
-        inv1 = abelian_invariants(len(kept), exponent_rows(len(kept), [r.letters for r in new]))
+        inv0 = abelian_invariants(ng, exponent_rows(rels))
+        inv1 = abelian_invariants(len(kept), exponent_rows([r.letters for r in new]))
         assert inv0 == inv1, (inv0, inv1)
         # each original relator, substituted, must be a consequence of the new
         # relators; check its abelian image (adding it changes nothing)
-        new_rows = exponent_rows(len(kept), [r.letters for r in new])
+        new_rows = exponent_rows([r.letters for r in new])
         for r in rels[:: max(1, len(rels) // 20)]:
             img = Word(r).substitute(subst)
-            assert abelian_invariants(len(kept), new_rows + exponent_rows(len(kept), [img.letters])) == inv1
+            assert abelian_invariants(len(kept), new_rows + exponent_rows([img.letters])) == inv1
         inv = f"Z^{inv1.count(0)}" + "".join(f"+Z{x}" for x in inv1 if x)
         line = (f"{label:34} {ng:5d} {len(rels):5d} {sum(map(len, rels)):6d} -> {len(kept):4d} "
                 f"{len(new):4d} {sum(len(r) for r in new):5d} {dt:6.2f}s  {inv:10}  | ")

@@ -323,6 +323,23 @@ def _diagonal(rows, ncols: int) -> tuple[list[int], int]:
     return d, units + r
 
 
+def exponent_rows(relators) -> list[dict[int, int]]:
+    """Relators (letters +-(i+1)) as sparse exponent-sum rows ``{i: sum}``,
+    zero sums left out: the relation matrix of the abelianization.
+
+    >>> exponent_rows([[1, 1, 2, -1], [2, -2]])
+    [{0: 1, 1: 1}, {}]
+    """
+    rows = []
+    for r in relators:
+        d: dict[int, int] = {}
+        for x in r:
+            g = abs(x) - 1
+            d[g] = d.get(g, 0) + (1 if x > 0 else -1)
+        rows.append({g: v for g, v in d.items() if v})
+    return rows
+
+
 def smith_invariants(rows, ncols: int) -> tuple[list[int], int]:
     """Invariant factors d_1 | d_2 | ... (those > 1) of the cokernel
     Z^ncols / rowspan(rows), and its free rank.

@@ -329,14 +329,8 @@ def _cyclic_into(m: int, n: int, rels: list[list[int]]) -> int:
     >>> _cyclic_into(2, 2, [[1, 1, 2, -1]])   # <a, b | a^2 b a^-1> = Z: two maps
     2
     """
-    from .abelian import smith_invariants
-    rows = []
-    for r in rels:
-        row: dict[int, int] = {}
-        for x in r:
-            row[abs(x) - 1] = row.get(abs(x) - 1, 0) + (1 if x > 0 else -1)
-        rows.append(row)
-    d, free = smith_invariants(rows, n)
+    from .abelian import exponent_rows, smith_invariants
+    d, free = smith_invariants(exponent_rows(rels), n)
     total = m ** free
     for x in d:
         total *= gcd(x, m)

@@ -218,14 +218,8 @@ class Presentation:
     # ------------------------------------------------------------ abelian
     def exponent_matrix(self) -> list[dict[int, int]]:
         """Relators as sparse exponent-sum rows ``{generator: sum}``."""
-        rows = []
-        for r in self._relators:
-            d: dict[int, int] = {}
-            for x in r.letters:
-                g = abs(x) - 1
-                d[g] = d.get(g, 0) + (1 if x > 0 else -1)
-            rows.append({g: v for g, v in d.items() if v})
-        return rows
+        from .abelian import exponent_rows
+        return exponent_rows(r.letters for r in self._relators)
 
     def abelian_invariants(self) -> list[int]:
         """GAP's ``AbelianInvariants``: 0 per Z, prime powers for torsion, sorted."""
