@@ -22,7 +22,7 @@ import re
 from dataclasses import dataclass
 from typing import Any, Callable, Iterable, Sequence
 
-from .english import counted, vertices_and_edges
+from .english import counted, listing, vertices_and_edges
 from .words import Word, cyclic_reduce, syllables
 
 FORMAT = "braidlang-presentation/1"
@@ -442,8 +442,7 @@ _LIST = (list, tuple)
 
 def _quoted(keys: Sequence[str]) -> str:
     """Field names for a message: ``'a'``, ``'a' and 'b'``, ``'a', 'b' and 'c'``."""
-    q = [f"'{k}'" for k in keys]
-    return q[0] if len(q) == 1 else ", ".join(q[:-1]) + " and " + q[-1]
+    return listing(f"'{k}'" for k in keys)
 
 
 def _document_graph(g):

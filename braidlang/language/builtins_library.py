@@ -20,6 +20,7 @@ from __future__ import annotations
 import json
 from typing import Any
 
+from ..english import listing
 from .builtins_core import builtin, is_int, nargs, want_int, want_list, want_str
 from .evaluator import LanguageError
 from .values import NO_VALUE, Fail, GroupWord, Range, Record, type_name, view
@@ -84,9 +85,7 @@ def options_record(r: Record, spec: dict[str, type], fname: str) -> dict[str, An
     for key, v in r.items():
         t = spec.get(key)
         if t is None:
-            known = list(spec)
-            names = ", ".join(known[:-1]) + " and " + known[-1] if len(known) > 1 else known[0]
-            raise LanguageError(f"unknown option {key!r}; the options of {fname} are {names}")
+            raise LanguageError(f"unknown option {key!r}; the options of {fname} are {listing(spec)}")
         ok = isinstance(v, bool) if t is bool else (isinstance(v, str) if t is str else is_int(v) and v > 0)
         if not ok:
             got = str(v) if t is int and is_int(v) else type_name(v)  # width := 0: the value is wrong
