@@ -35,6 +35,7 @@ import json
 import os
 from typing import Any, Iterable
 
+from .english import counted
 from .graph import Graph, GraphError, Step
 from .motion import Motion, _is_int, excerpt
 from .presentation import _quoted
@@ -86,14 +87,14 @@ def _grown_from(G: Graph, d: Any) -> Graph:
     """The first part of G that a ``grown_from`` entry describes."""
     if not isinstance(d, dict):
         raise InterchangeError("grown_from must be a JSON object")
-    try:
-        k, m, s = (int(d[key]) for key in ("vertices", "edges", "steps"))
-        parent = graph_from_json(d["parent"])
-        origin = [int(x) for x in d["origin"]]
-    except KeyError as e:
-        raise InterchangeError(f"grown_from needs {e.args[0]!r}") from None
-    except (TypeError, ValueError):
-        raise InterchangeError("grown_from: vertices, edges, steps and origin must be integers") from None
+    for key in ("vertices", "edges", "steps", "parent", "origin"):
+        if key not in d:
+            raise InterchangeError(f"grown_from needs {key!r}")
+    k, m, s = d["vertices"], d["edges"], d["steps"]
+    origin = _list(d["origin"], "grown_from: 'origin'")
+    if not all(_is_int(x) for x in (k, m, s, *origin)):  # as graph_from_json reads 'origin'
+        raise InterchangeError("grown_from: vertices, edges, steps and origin must be integers")
+    parent = graph_from_json(d["parent"])
     if not (0 <= k <= G.num_vertices and 0 <= m <= G.num_edges and 1 <= s <= len(G.steps)):
         raise InterchangeError("grown_from: more vertices, edges or steps than the graph has")
     if len(origin) != m or not all(0 <= x < parent.num_edges for x in origin):
@@ -323,9 +324,8 @@ def motion_from_json(d: dict, graph: Graph | None = None) -> Motion:
     except (MotionError, GraphError) as e:
         raise InterchangeError(f"bad motion: {e}") from None
     if robots != m.robots:
-        raise InterchangeError(f"bad motion: the document says {robots} "
-                               f"robot{'' if robots == 1 else 's'}, but its configurations "
-                               f"have {m.robots}")
+        raise InterchangeError(f"bad motion: the document says {counted(robots, 'robot')}, "
+                               f"but its configurations have {m.robots}")
     return m
 
 
