@@ -17,6 +17,8 @@ from typing import Iterable, Sequence
 
 import networkx as nx
 
+from .english import vertices_and_edges
+
 
 class GraphError(ValueError):
     """A construction step whose precondition fails, or a bad vertex/edge."""
@@ -130,9 +132,7 @@ class Graph:
         return hash((self.vertices, self.edges))
 
     def __repr__(self) -> str:
-        nv, ne = self.num_vertices, self.num_edges
-        return (f"<graph with {nv} {'vertex' if nv == 1 else 'vertices'} and "
-                f"{ne} edge{'' if ne == 1 else 's'}>")
+        return f"<graph with {vertices_and_edges(self.num_vertices, self.num_edges)}>"
 
     def index(self, v: str | int) -> int:
         """The index of a vertex given by name (or already an index)."""

@@ -307,7 +307,7 @@ def _prepare(graph: Graph, n: int, discrete: bool, order):
         order = sorted(range(H.num_edges), key=lambda j: (rank[H.origin[j]], within[j]))
     if n > H.num_vertices:
         raise BraidGroupError(f"UD(G, {n}) is empty: {counted(n, 'robot')} need{'s' if n == 1 else ''} "
-                              f"{n} distinct {'vertex' if n == 1 else 'vertices'}, but the graph "
+                              f"{counted(n, 'distinct vertex', 'distinct vertices')}, but the graph "
                               f"has {H.num_vertices}")
     return H, order, notes
 
