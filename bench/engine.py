@@ -8,6 +8,7 @@
     python bench/engine.py incremental-big  # and K6, grids 4x5 / 5x6, wheel8, a 40-edge random graph
     python bench/engine.py incremental-hanging  # a hanging edge instead of a cycle-closing one
     python bench/engine.py incremental-sizes    # both kinds on grids 3x4 .. 7x8, n = 3
+    python bench/engine.py incremental-kept     # a hanging edge when B_{n-1}(G) was computed too
     python bench/engine.py pure       # P_n(G) by the ordered engine next to the reference
 
 Columns: time of braid_group (motions included), generators/relators as the
@@ -228,6 +229,37 @@ def incremental_sizes(reps: int = 3) -> None:
                   f"from scratch {tnew:.4f}s ({tnew / tinc:.1f}x)", flush=True)
 
 
+def incremental_kept(reps: int = 5) -> None:
+    """What keeping B_{n-1}(G) next to B_n(G) would buy a hanging-edge update
+    (the option left open in bench/README.md): the cost of computing
+    B_{n-1}(G) right after B_n(G) on the same engine (it reuses the memo's
+    (n - 1)-robot subproblems), and the hanging-edge update of G with and
+    without it, against from scratch.  CPU time, best of ``reps``."""
+    print(f"== a hanging edge with B_(n-1)(G) kept (best of {reps}, CPU time)")
+    for name, make, n, extra in INCREMENTAL_HANGING:
+        G = make()
+        G2 = G.add_hanging_edge(*extra)
+        best: dict[str, float] = {}
+        for _ in range(reps):
+            engine.clear_cache()
+            _, t_n = clock(braid_group, G, n, discrete=True)
+            _, t_inc = clock(braid_group, G2, n, discrete=True)
+            engine.clear_cache()
+            braid_group(G, n, discrete=True)
+            _, t_less = clock(braid_group, G, n - 1, discrete=True)
+            _, t_kept = clock(braid_group, G2, n, discrete=True)
+            engine.clear_cache()
+            _, t_scratch = clock(braid_group, G2, n, discrete=True)
+            for k, v in (("n", t_n), ("inc", t_inc), ("less", t_less), ("kept", t_kept),
+                         ("scratch", t_scratch)):
+                best[k] = min(best.get(k, float("inf")), v)
+        b = best
+        print(f"{name:<12} n={n} B_n(G) {b['n']:.4f}s, then B_{n - 1}(G) {b['less']:.4f}s "
+              f"(+{100 * b['less'] / b['n']:.0f}%); G + hanging edge: incremental {b['inc']:.4f}s "
+              f"({b['scratch'] / b['inc']:.1f}x), with B_{n - 1}(G) kept {b['kept']:.4f}s "
+              f"({b['scratch'] / b['kept']:.1f}x), from scratch {b['scratch']:.4f}s", flush=True)
+
+
 def pure() -> None:
     """P_n(G) (ordered robots): engine time, sizes before/after simplified(),
     verify, number of components of OD, and the reference on the same graph."""
@@ -262,4 +294,4 @@ if __name__ == "__main__":
         {"fs": fs, "families": families, "big": big, "incremental": incremental, "pure": pure,
          "incremental-big": lambda: incremental(big=True),
          "incremental-hanging": lambda: incremental(hanging=True),
-         "incremental-sizes": incremental_sizes}[w]()
+         "incremental-sizes": incremental_sizes, "incremental-kept": incremental_kept}[w]()
