@@ -9,6 +9,7 @@
     python bench/engine.py incremental-hanging  # a hanging edge instead of a cycle-closing one
     python bench/engine.py incremental-sizes    # both kinds on grids 3x4 .. 7x8, n = 3
     python bench/engine.py incremental-kept     # a hanging edge when B_{n-1}(G) was computed too
+    python bench/engine.py incremental-families # both kinds on the families, n = 2..5
     python bench/engine.py pure       # P_n(G) by the ordered engine next to the reference
 
 Columns: time of braid_group (motions included), generators/relators as the
@@ -229,6 +230,39 @@ def incremental_sizes(reps: int = 3) -> None:
                   f"from scratch {tnew:.4f}s ({tnew / tinc:.1f}x)", flush=True)
 
 
+def incremental_families(reps: int = 3) -> None:
+    """The incremental ratio over the families of the issue (discrete, the
+    graph as given), n = 2..5: a cycle-closing edge from the first vertex to
+    the last (a parallel edge where they are adjacent) and a hanging edge at
+    a vertex of the largest degree; CPU time, best of ``reps``."""
+    print(f"== incremental ratio over the families (discrete; best of {reps}, CPU time)")
+    gs = [("star5", star(5)), ("tree12", random_tree(12, seed=1)), ("cycle8", cycle(8)),
+          ("theta4", theta(4, 3)), ("wheel6", wheel(6)), ("K4", complete_graph(4)),
+          ("K5", complete_graph(5)), ("K33", complete_bipartite_graph(3, 3)), ("K6", complete_graph(6)),
+          ("petersen", petersen()), ("grid4x5", grid(4, 5))]
+    for name, G in gs:
+        first, last = G.vertices[0], G.vertices[-1]
+        hub = G.vertices[max(range(G.num_vertices), key=G.degree)]
+        for n in range(2, 6):
+            cells = []
+            for kind, G2 in (("cycle", G.add_edge(first, last)),
+                             ("hanging", G.add_hanging_edge(hub, "new"))):
+                if n > G.num_vertices:
+                    continue
+                tinc = tnew = float("inf")
+                for _ in range(reps):
+                    engine.clear_cache()
+                    braid_group(G, n, discrete=True)
+                    _, t = clock(braid_group, G2, n, discrete=True)
+                    tinc = min(tinc, t)
+                    engine.clear_cache()
+                    _, t = clock(braid_group, G2, n, discrete=True)
+                    tnew = min(tnew, t)
+                cells.append(f"{kind} {tinc:.4f}s / {tnew:.4f}s = {tnew / tinc:5.1f}x")
+            if cells:
+                print(f"{name:<9} |E|={G.num_edges:<3d} n={n}  " + ";  ".join(cells), flush=True)
+
+
 def incremental_kept(reps: int = 5) -> None:
     """What keeping B_{n-1}(G) next to B_n(G) would buy a hanging-edge update
     (the option left open in bench/README.md): the cost of computing
@@ -294,4 +328,5 @@ if __name__ == "__main__":
         {"fs": fs, "families": families, "big": big, "incremental": incremental, "pure": pure,
          "incremental-big": lambda: incremental(big=True),
          "incremental-hanging": lambda: incremental(hanging=True),
-         "incremental-sizes": incremental_sizes, "incremental-kept": incremental_kept}[w]()
+         "incremental-sizes": incremental_sizes, "incremental-kept": incremental_kept,
+         "incremental-families": incremental_families}[w]()
