@@ -565,6 +565,14 @@ def _wrap(text: str, width: int) -> list[str]:
     return lines
 
 
+def _cut(lines: list[str], keep: int) -> list[str]:
+    """The first ``keep`` lines; the last of them ends in an ellipsis when
+    lines were left out, so a cut description does not read as complete."""
+    if len(lines) <= keep:
+        return lines
+    return lines[:keep - 1] + [lines[keep - 1] + " \u2026"]
+
+
 def generator_sheet(presentation, path: str | Path | None = None, *, columns: int | None = None,
                     cell: float = 240.0, fps: float = 2.0, animated: bool | None = None) -> str:
     """One small picture per generator with its name and description: animations
@@ -573,6 +581,8 @@ def generator_sheet(presentation, path: str | Path | None = None, *, columns: in
     ``.description``.  Returns the SVG text."""
     gens = list(presentation.generators)
     suffix = Path(path).suffix.lower() if path is not None else ".svg"
+    if suffix not in (".svg", ".png"):  # before drawing every generator
+        raise ValueError(f"cannot write {Path(path).name!r}: use a .svg or .png file name")
     if animated is None:
         animated = suffix == ".svg"
     cols = columns or max(1, min(4, math.ceil(math.sqrt(len(gens) or 1))))
@@ -580,7 +590,7 @@ def generator_sheet(presentation, path: str | Path | None = None, *, columns: in
     W = cols * cell
     rows = max(1, math.ceil(len(gens) / cols))
     H = rows * (cell + text_h)
-    sheet = Scene(W, H, title=f"{len(gens)} generators")
+    sheet = Scene(W, H, title=counted(len(gens), "generator"))
     cells = []
     for i, gen in enumerate(gens):
         m = getattr(gen, "motion", None)
@@ -599,9 +609,9 @@ def generator_sheet(presentation, path: str | Path | None = None, *, columns: in
         else:
             sc, fr = trace_scene(m, width=cell, height=cell, edge_labels=labels)
         cells.append((cx, cy, sc))
-        sheet.add(Text(cx + cell / 2, cy + cell + 14, f"{name}  ({len(m)} steps)", 12, INK, "middle",
-                       bold=True))
-        for t, line in enumerate(_wrap(desc, int(cell / 5.6))[:3]):
+        sheet.add(Text(cx + cell / 2, cy + cell + 14, f"{name}  ({counted(len(m), 'step')})", 12, INK,
+                       "middle", bold=True))
+        for t, line in enumerate(_cut(_wrap(desc, int(cell / 5.6)), 3)):
             sheet.add(Text(cx + cell / 2, cy + cell + 29 + 13 * t, line, 10, "#444444", "middle"))
     if path is not None and suffix == ".png":
         Image, _, _ = _pil()
@@ -619,8 +629,6 @@ def generator_sheet(presentation, path: str | Path | None = None, *, columns: in
     svg = to_svg(sheet)
     if path is not None and suffix == ".svg":
         Path(path).write_text(svg, encoding="utf-8")
-    elif path is not None and suffix not in (".svg", ".png"):
-        raise ValueError(f"cannot write {Path(path).name!r}: use a .svg or .png file name")
     return svg
 
 

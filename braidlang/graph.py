@@ -11,6 +11,7 @@ sequence of :class:`Step` s that built it; the engine replays that history.
 """
 from __future__ import annotations
 
+import operator
 from collections import Counter
 from dataclasses import dataclass
 from typing import Iterable, Sequence
@@ -80,8 +81,9 @@ class Graph:
         edge_list = []
         ends = []
         for k, e in enumerate(edges):
-            if len(e) != 2:
-                raise GraphError(f"edge {k} must have two endpoints, got {e!r}")
+            # a string is a sequence too: "ab" would silently be the edge a - b
+            if isinstance(e, (str, bytes)) or not hasattr(e, "__len__") or len(e) != 2:
+                raise GraphError(f"edge {k} must be a pair of vertices, got {e!r}")
             u, v = str(e[0]), str(e[1])
             for w in (u, v):
                 if w not in index:
@@ -139,7 +141,10 @@ class Graph:
         if isinstance(v, int) and not isinstance(v, bool):
             if 0 <= v < len(self.vertices):
                 return v
-            raise GraphError(f"no vertex with index {v}")
+            hint = (f" (an integer is a vertex index, 0..{len(self.vertices) - 1}; "
+                    f"the vertex named {str(v)!r} is {str(v)!r} as a string)"
+                    if str(v) in self._index else "")
+            raise GraphError(f"no vertex with index {v}{hint}")
         try:
             return self._index[str(v)]
         except KeyError:
@@ -157,6 +162,14 @@ class Graph:
             raise GraphError(f"no edge {k!r}: edges are numbered 0..{len(self.edges) - 1}")
 
     def is_loop(self, k: int) -> bool:
+        if not (isinstance(k, int) and 0 <= k < len(self.ends)):
+            try:  # an integer of another type (numpy's) is an index too
+                j = operator.index(k)
+            except TypeError:
+                j = None
+            if j is None or not 0 <= j < len(self.ends):
+                self._check_edge(k)
+            k = j
         i, j = self.ends[k]
         return i == j
 
@@ -389,14 +402,25 @@ class Graph:
         ('a', 'b', 'e0.1', 'e0.2')
         """
         m = len(self.edges)
-        if isinstance(pieces, int):
+        if isinstance(pieces, int) and not isinstance(pieces, bool):
             counts = [pieces] * m
         elif isinstance(pieces, dict):
+            unknown = sorted((k for k in pieces if not (isinstance(k, int) and 0 <= k < m)), key=repr)
+            if unknown:
+                raise GraphError(f"subdivide: no edge {unknown[0]!r}: edges are numbered 0..{m - 1}")
             counts = [pieces.get(k, 1) for k in range(m)]
-        else:
+        elif isinstance(pieces, (list, tuple)):
             counts = list(pieces)
+        else:
+            raise GraphError("subdivide: give a number of pieces for every edge, a list of one "
+                             f"per edge or a dict edge -> pieces, not {pieces!r}")
         if len(counts) != m:
             raise GraphError(f"subdivide: give one number of pieces per edge ({m}), not {len(counts)}")
+        nonint = next((k for k, c in enumerate(counts)
+                       if isinstance(c, bool) or not isinstance(c, int)), None)
+        if nonint is not None:
+            raise GraphError(f"subdivide: the number of pieces of edge {nonint} must be an "
+                             f"integer, not {counts[nonint]!r}")
         bad = next((k for k, c in enumerate(counts) if c < 1), None)
         if bad is not None:
             raise GraphError(f"subdivide: each edge needs a number of pieces >= 1, "
@@ -526,9 +550,26 @@ class Graph:
     @classmethod
     def from_networkx(cls, g: nx.Graph) -> "Graph":
         """From any networkx graph; vertex names become strings, edges keep
-        networkx's order."""
+        networkx's order.  A graph made by :meth:`to_networkx` (every edge with
+        its ``index`` and ``tail``) comes back with its edge order and
+        directions.
+
+        >>> G = Graph.from_edges(["a", "b", "c"], [("b", "a"), ("a", "c"), ("c", "b"), ("a", "b")])
+        >>> Graph.from_networkx(G.to_networkx()) == G
+        True
+        """
         verts = [str(v) for v in g.nodes]
-        edges = [(str(u), str(v)) for u, v, *_ in g.edges]
+        data = list(g.edges(data=True))
+        idx = [d.get("index") for _, _, d in data]
+        if (data and all(isinstance(i, int) and not isinstance(i, bool) for i in idx)
+                and sorted(idx) == list(range(len(data)))
+                and all(d.get("tail") in (u, v) for u, v, d in data)):
+            edges = [None] * len(data)
+            for (u, v, d), i in zip(data, idx):
+                a, b = (u, v) if d["tail"] == u else (v, u)
+                edges[i] = (str(a), str(b))
+        else:
+            edges = [(str(u), str(v)) for u, v, _ in data]
         return cls.from_edges(verts, edges)
 
     def draw(self, path=None, config=None, **kw) -> str:

@@ -20,6 +20,7 @@ Crisp, Godelle and Wiest: time O(sum of step degrees), near-linear in the word.
 """
 from __future__ import annotations
 
+from numbers import Integral
 from typing import Sequence
 
 from .graph import Graph
@@ -140,6 +141,13 @@ def normal_form(graph: Graph, word: Sequence[int]) -> tuple[int, ...]:
     >>> normal_form(C, [3, 1, -3])    # edges 2 and 0 are disjoint: they commute
     (1,)
     """
+    word = tuple(word)
+    m = graph.num_edges
+    bad = next((x for x in word if isinstance(x, bool) or not isinstance(x, Integral)
+                or x == 0 or abs(x) > m), None) if word else None
+    if bad is not None:
+        raise MotionError(f"{bad!r} is not a letter of this graph's edges: edge k is +-(k+1), "
+                          f"k = 0..{m - 1}" if m else f"{bad!r} is not a letter: the graph has no edges")
     return Pile(graph).extend(word).normal_form()
 
 

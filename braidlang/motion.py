@@ -303,6 +303,8 @@ class Motion:
         return m
 
     def __pow__(self, k: int) -> "Motion":
+        if isinstance(k, bool) or not isinstance(k, int):
+            raise TypeError(f"a motion's power must be an integer, not {k!r}")
         if k == 1:
             return self
         if k == -1:
@@ -330,6 +332,12 @@ class Motion:
                 raise MotionError(f"cannot park a robot at {g.name(ui)!r}: step {s + 1} uses edge {k} at it")
         if ui in self.start_idx:
             raise MotionError(f"cannot park a robot at {g.name(ui)!r}: it is occupied")
+        if robot is not None and (not self.ordered or isinstance(robot, bool)
+                                  or not isinstance(robot, int) or not 0 <= robot <= self.robots):
+            if not self.ordered:
+                raise MotionError("only an ordered motion's parked robot takes a number")
+            raise MotionError(f"the parked robot's number must be 0..{self.robots} (its place "
+                              f"among the {self.robots} robots), not {robot!r}")
         if self.ordered:
             st = list(self.start_idx)
             st.insert(len(st) if robot is None else robot, ui)
@@ -353,13 +361,31 @@ class Motion:
             if self.graph.parent is not graph and self.graph.parent != graph:
                 raise MotionError("give an edge map to embed a motion into this graph")
             edge_map = self.graph.origin
+        names = self.graph.vertices
+        missing = [names[i] for i in sorted(set(self.start_idx)) if names[i] not in graph]
+        if missing:
+            raise MotionError(f"cannot embed the motion: the graph has no vertex {missing[0]!r}")
         word = []
+        checked: dict[int, bool] = {}  # edge k -> runs the same way as its image
         for x in self.word:
             k = abs(x) - 1
-            kk = edge_map[k]
-            same = (graph.edges[kk] == self.graph.edges[k])
-            word.append((kk + 1) * (1 if (x > 0) == same else -1))
-        names = self.graph.vertices
+            same = checked.get(k)
+            if same is None:
+                kk = edge_map[k]
+                if not (isinstance(kk, int) and 0 <= kk < graph.num_edges):
+                    raise MotionError(f"cannot embed the motion: edge {k} maps to {kk!r}, "
+                                      f"which is not an edge of the graph")
+                u, v = self.graph.edges[k]
+                if graph.edges[kk] == (u, v):
+                    same = True
+                elif graph.edges[kk] == (v, u):
+                    same = False
+                else:  # e.g. a piece of a subdivided edge: not the same edge by its ends
+                    a, b = graph.edges[kk]
+                    raise MotionError(f"cannot embed the motion: edge {k} ({u} - {v}) and edge "
+                                      f"{kk} of the graph ({a} - {b}) do not join the same vertices")
+                checked[k] = same
+            word.append((edge_map[k] + 1) * (1 if (x > 0) == same else -1))
         return Motion(graph, [names[i] for i in self.start_idx], word, self.ordered, check=False)
 
     def __eq__(self, other: object) -> bool:
@@ -423,7 +449,12 @@ class Motion:
 
     def __repr__(self) -> str:
         kind = "ordered motion" if self.ordered else "motion"
-        loop = " (a loop)" if self.is_loop else ""
+        try:
+            loop = " (a loop)" if self.is_loop else ""
+        except MotionError as err:  # made with check=False: say so, do not fail
+            return (f"<invalid {kind} of {self.robots} robot{'s' if self.robots != 1 else ''} in "
+                    f"{len(self.word)} step{'s' if len(self.word) != 1 else ''} from "
+                    f"{_names(self.graph, self.start_idx)}: {err}>")
         return (f"<{kind} of {self.robots} robot{'s' if self.robots != 1 else ''} in "
                 f"{len(self.word)} step{'s' if len(self.word) != 1 else ''} from "
                 f"{_names(self.graph, self.start_idx)} to {_names(self.graph, self.end_idx)}{loop}>")
@@ -501,10 +532,24 @@ def _is_int(x) -> bool:
 
 def _edge_spec(spec) -> tuple[int, int]:
     if isinstance(spec, (list, tuple)):
-        if len(spec) != 2 or spec[1] not in (1, -1):
+        if len(spec) != 2 or not _is_index(spec[0]) or spec[1] not in (1, -1):
             raise MotionError(f"bad edge {spec!r}: use an index or [index, -1]")
         return int(spec[0]), int(spec[1])
+    if not _is_index(spec):
+        raise MotionError(f"bad edge {spec!r}: use an index or [index, -1]")
     return int(spec), 1
+
+
+def _is_index(x) -> bool:
+    """An integer (Python's or numpy's), not a bool, a float or a string."""
+    import operator
+    if isinstance(x, bool):
+        return False
+    try:
+        operator.index(x)
+        return True
+    except TypeError:
+        return False
 
 
 def _names(graph: Graph, cfg: Iterable[int]) -> str:

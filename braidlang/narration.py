@@ -547,6 +547,8 @@ def narrate(motion: Motion, origin: str | None = None, *, edge_base: int = 0,
     >>> narrate(Motion(Th, ["a"], [1, -2]), "pro:CreateCyclesUnordered")
     'the robot at a runs once around the cycle a - b - a (edges 0, 1) [pro:CreateCyclesUnordered]'
     """
+    if not isinstance(motion, Motion):
+        raise TypeError(f"narrate takes a motion, not {type(motion).__name__}")
     text = _fit(_clauses(analyse(motion), edge_base), limit)
     if not text:
         text = "no robots"

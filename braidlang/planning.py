@@ -117,7 +117,12 @@ def _indices(graph: Graph, config: Iterable, what: str) -> list[int]:
         try:
             out.append(graph.index(v))
         except GraphError:
-            raise PlanningError(f"unknown vertex {v!r} in the {what} configuration") from None
+            hint = ""
+            if isinstance(v, int) and not isinstance(v, bool) and str(v) in graph:
+                # Graph.from_edges([1, 2, 3], ...) names its vertices "1", "2", "3"
+                hint = (f" (an integer is a vertex index, 0..{graph.num_vertices - 1}; "
+                        f"the vertex named {str(v)!r} is {str(v)!r} as a string)")
+            raise PlanningError(f"unknown vertex {v!r} in the {what} configuration{hint}") from None
     seen: set[int] = set()
     for i in out:
         if i in seen:
@@ -128,7 +133,12 @@ def _indices(graph: Graph, config: Iterable, what: str) -> list[int]:
 
 
 def _check_problem(graph: Graph, start: Iterable, goal: Iterable) -> tuple[_Net, list[int], list[int]]:
-    start, goal = list(start), list(goal)
+    if not isinstance(graph, Graph):
+        extra = (" (make one with Graph.from_networkx)"
+                 if type(graph).__module__.startswith("networkx") else "")
+        raise TypeError(f"motion planning takes a braidlang Graph, not "
+                        f"{type(graph).__name__}{extra}")
+    start, goal = _config_list(start, "start"), _config_list(goal, "goal")
     if len(start) != len(goal):
         raise PlanningError(f"{counted(len(start), 'robot')} at the start but {len(goal)} at the goal")
     if len(start) > graph.num_vertices:
@@ -147,6 +157,15 @@ def _check_problem(graph: Graph, start: Iterable, goal: Iterable) -> tuple[_Net,
             raise PlanningError(f"robots per component differ: the component of {v!r} holds "
                                 f"{counted(int(cs[c]), 'robot')} at the start but {ct[c]} at the goal")
     return net, S, T
+
+
+def _config_list(config, what: str) -> list:
+    """A configuration given as any iterable of vertices, as a list."""
+    try:
+        return list(config)
+    except TypeError:
+        raise PlanningError(f"the {what} configuration must be a list of vertices, "
+                            f"not {config!r}") from None
 
 
 # --------------------------------------------------------------------------
@@ -413,11 +432,13 @@ def plan_motion(G: Graph, start: Iterable, goal: Iterable, method: str = "optima
 def plan_with_stats(G: Graph, start: Iterable, goal: Iterable, method: str = "optimal",
                     ordered: bool = False) -> tuple[Motion, PlanStats]:
     """``plan_motion`` and its :class:`PlanStats` (moves against the lower bound)."""
+    # read once: an iterator given here would be empty for the bound and the count
+    start, goal = _config_list(start, "start"), _config_list(goal, "goal")
     t0 = time.perf_counter()
     m = plan_motion(G, start, goal, method=method, ordered=ordered)
     secs = time.perf_counter() - t0
     lb = ordered_lower_bound(G, start, goal) if ordered else min_total_moves(G, start, goal)
-    return m, PlanStats(method, ordered, len(list(start)), len(m), lb, secs)
+    return m, PlanStats(method, ordered, len(start), len(m), lb, secs)
 
 
 # --------------------------------------------------------------------------

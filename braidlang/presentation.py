@@ -133,7 +133,8 @@ class Presentation:
             bad = next(w for w in lets if max(map(abs, w)) > n)
             x = next(x for x in bad if abs(x) > n)
             raise PresentationError(f"relator {list(bad)} uses generator {abs(x)} "
-                                    f"but there are only {n} generators")
+                                    f"but there {'is' if n == 1 else 'are'} only "
+                                    f"{counted(n, 'generator')}")
         self._relators: list[Word] = rels
         self.graph = graph
         self.robots = int(robots)
@@ -175,6 +176,10 @@ class Presentation:
 
     def word(self, i: int) -> Word:
         """Generator i as a Word."""
+        n = len(self._names)
+        if isinstance(i, bool) or not isinstance(i, int) or not 0 <= i < n:
+            raise PresentationError(f"no generator {i!r}: the generators are numbered 0..{n - 1}"
+                                    if n else f"no generator {i!r}: there are no generators")
         return Word((i + 1,), self._names)
 
     def index(self, name: str) -> int:
@@ -204,11 +209,25 @@ class Presentation:
                                     "supply one")
         if not getattr(loop, "is_loop", False):
             raise PresentationError(f"{loop!r} is not a loop")
+        if self.graph is not None and hasattr(loop, "ordered") and loop.ordered != self.ordered:
+            if self.ordered:  # an unordered loop may permute the robots: no loop of OD(G, n)
+                raise PresentationError("the loop is unordered, but this is a pure braid group "
+                                        "(ordered robots): give an ordered loop")
+            # an ordered loop is a loop of unordered robots too (its image in B_n)
+            from .motion import Motion
+            loop = Motion(loop.graph, loop.start_idx, loop.word, check=False)
+        if self.graph is not None and loop.graph != self.graph:
+            parent = _subdivided(self.graph)
+            if parent is not None and loop.graph == parent:
+                raise PresentationError(
+                    "the loop lives on the graph given, but this topological group's motions live "
+                    "on a subdivision of it "
+                    f"({vertices_and_edges(self.graph.num_vertices, self.graph.num_edges)}): "
+                    "make the loop on that graph")
+            raise PresentationError("the loop lives on a different graph")
         if self.base is not None and tuple(loop.start) != self.base:
             raise PresentationError(f"the loop starts at {list(loop.start)}, but the base "
                                     f"configuration is {list(self.base)}")
-        if self.graph is not None and loop.graph != self.graph:
-            raise PresentationError("the loop lives on a different graph")
         w = self.rewriter(loop)
         w = w if isinstance(w, Word) else Word(w)
         if self._substitution is not None:
@@ -235,6 +254,8 @@ class Presentation:
         """Tietze-simplified copy (GAP's ``SimplifiedFpGroup``); survivors keep
         their motions, eliminated generators become words in them.
         ``search_length`` 60 gives fewer generators (near GAP's) at 3-4x the time."""
+        if isinstance(search_length, bool) or not isinstance(search_length, int) or search_length < 0:
+            raise PresentationError(f"search_length must be an integer >= 0, not {search_length!r}")
         from .tietze import simplify
         new_rels, kept, subst = simplify(self.num_generators, [r.letters for r in self._relators],
                                          search_length=search_length)
@@ -270,8 +291,12 @@ class Presentation:
         lines = [repr(self)]
         if self.graph is not None:
             what = "ordered" if self.ordered else "unordered"
-            lines.append(f"{self.robots} {what} robot{'s' if self.robots != 1 else ''} on a graph with "
-                         f"{vertices_and_edges(self.graph.num_vertices, self.graph.num_edges)}"
+            G, parent = self.graph, _subdivided(self.graph)
+            on = (f"a subdivision ({vertices_and_edges(G.num_vertices, G.num_edges)}) of the graph "
+                  f"with {vertices_and_edges(parent.num_vertices, parent.num_edges)}"
+                  if parent is not None else
+                  f"a graph with {vertices_and_edges(G.num_vertices, G.num_edges)}")
+            lines.append(f"{self.robots} {what} robot{'s' if self.robots != 1 else ''} on {on}"
                          + (f", base {list(self.base)}" if self.base is not None else ""))
         if self.method:
             lines.append(f"method: {self.method}")
@@ -438,6 +463,18 @@ _FIELDS = ("graph", "robots", "ordered", "base", "generators", "relators")
 _MAX_LETTERS = 10_000_000
 # what a document's lists may be: JSON gives lists, a Python caller may use tuples
 _LIST = (list, tuple)
+
+
+def _subdivided(G):
+    """The graph G subdivides (its parent, when every parent edge is cut into
+    pieces of G and G keeps the parent's vertices), else None: a topological
+    group's presentation lives on such a copy."""
+    P, origin = getattr(G, "parent", None), getattr(G, "origin", None)
+    if P is None or origin is None or G.num_edges <= P.num_edges:
+        return None
+    if sorted(set(origin)) != list(range(P.num_edges)) or G.vertices[:P.num_vertices] != P.vertices:
+        return None
+    return P
 
 
 def _quoted(keys: Sequence[str]) -> str:

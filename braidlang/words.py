@@ -17,6 +17,7 @@ g2^-1*g1*g2
 """
 from __future__ import annotations
 
+import operator
 import re
 from typing import Iterable, Sequence
 
@@ -195,7 +196,12 @@ class Word:
         """``w ** k`` for an int k; ``w ** v`` for a Word v is the conjugate ``v^-1 w v``."""
         if isinstance(k, Word):
             return self.conjugate(k)
-        k = int(k)
+        if isinstance(k, bool):
+            raise TypeError(f"a word's power must be an integer or a word, not {k!r}")
+        try:  # int(1.5) was 1: a float or a string is no exponent
+            k = operator.index(k)
+        except TypeError:
+            raise TypeError(f"a word's power must be an integer or a word, not {k!r}") from None
         base = self if k >= 0 else self.inverse()
         k = abs(k)
         if k == 0 or not base.letters:
@@ -232,7 +238,11 @@ class Word:
         names = None
         inv_cache: dict[int, tuple[int, ...]] = {}
         for x in self.letters:
-            img = images[abs(x) - 1]
+            try:
+                img = images[abs(x) - 1]
+            except IndexError:
+                raise ValueError(f"the word uses generator {abs(x)}, but the images given are "
+                                 f"for generators 1..{len(images)}") from None
             if names is None and isinstance(img, Word):
                 names = img.names
             seq = img.letters if isinstance(img, Word) else tuple(img)
