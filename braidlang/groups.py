@@ -100,15 +100,17 @@ def braid_group(graph: Graph, n: int, discrete: bool = False, method: str = "kur
     if isinstance(n, bool) or not isinstance(n, int) or n < 0:
         raise BraidGroupError(f"the number of robots must be an integer >= 0, got {n!r}")
     if method == "cube":
-        from .reference import braid_group_cube
+        from .reference import braid_group_cube, cube_presentation
         H = graph if discrete else graph.smallest_subdivision(n)
+        _check_fits(H, n, "UD")
+        if base is not None:  # the component of the base, as the engine computes it
+            _base_indices(H, base, n)
+            return cube_presentation(H, n, base=base)
         return braid_group_cube(H, n)
     if method != "kurlin":
         raise BraidGroupError(f"unknown method {method!r}: use 'kurlin' or 'cube'")
     H, order, notes = _prepare(graph, n, discrete, order)
-    ubase = normalize_config(H, base) if base is not None else None
-    if ubase is not None and len(ubase) != n:
-        raise BraidGroupError(f"the base configuration has {counted(len(ubase), 'robot')}, not {n}")
+    ubase = _base_indices(H, base, n) if base is not None else None
     smap = reduction(H, n, order) if reduce_subdivision else None
     if smap is None:
         return _narrated(_engine_presentation(H, n, order, ubase, simplify_factors, notes))
@@ -222,18 +224,16 @@ def pure_braid_group(graph: Graph, n: int, discrete: bool = False, method: str =
     if method == "cube":
         from .reference import braid_group_cube, cube_presentation
         H = graph if discrete else graph.smallest_subdivision(n)
+        _check_fits(H, n, "OD")
         if base is not None:
+            _base_indices(H, base, n, ordered=True)
             return cube_presentation(H, n, ordered=True, base=base)
         return braid_group_cube(H, n, ordered=True)
     if method != "kurlin":
         raise BraidGroupError(f"unknown method {method!r}: use 'kurlin' or 'cube'")
-    H, order, notes = _prepare(graph, n, discrete, order)
+    H, order, notes = _prepare(graph, n, discrete, order, space="OD")
     notes[0] = notes[0].replace("B_", "P_").replace("UD", "OD")
-    pos = None
-    if base is not None:
-        pos = normalize_config(H, base, ordered=True)
-        if len(pos) != n:
-            raise BraidGroupError(f"the base configuration has {counted(len(pos), 'robot')}, not {n}")
+    pos = _base_indices(H, base, n, ordered=True) if base is not None else None
     smap = reduction(H, n, order) if reduce_subdivision else None
     if smap is None:
         return _narrated(_ordered_presentation(H, n, order, pos, simplify_factors, notes))
@@ -278,10 +278,40 @@ def _ordered_presentation(H: Graph, n: int, order, pos, simplify_factors: bool,
                                                 "components": ncomp, "order": list(E.order)})
 
 
-def _prepare(graph: Graph, n: int, discrete: bool, order):
+def _check_fits(H: Graph, n: int, space: str) -> None:
+    """``UD(H, n)`` (or ``OD``) is empty when n robots do not fit on H's vertices."""
+    if n > H.num_vertices:
+        raise BraidGroupError(f"{space}(G, {n}) is empty: {counted(n, 'robot')} need{'s' if n == 1 else ''} "
+                              f"{counted(n, 'distinct vertex', 'distinct vertices')}, but the graph "
+                              f"has {H.num_vertices}")
+
+
+def _base_indices(H: Graph, base: Iterable, n: int, ordered: bool = False) -> tuple[int, ...]:
+    """The base configuration as vertex indices of H, with n robots."""
+    pos = normalize_config(H, base, ordered=ordered)
+    if len(pos) != n:
+        raise BraidGroupError(f"the base configuration has {counted(len(pos), 'robot')}, not {n}")
+    return pos
+
+
+def _check_order(graph: Graph, order) -> list[int]:
+    """A construction order: every edge index of the graph once."""
+    if isinstance(order, (str, bytes)) or not isinstance(order, Iterable):
+        raise BraidGroupError(f"the order must be a list of the graph's edge indices, not {order!r}")
+    order = list(order)
+    if any(isinstance(f, bool) or not isinstance(f, int) for f in order) or \
+            sorted(order) != list(range(graph.num_edges)):
+        raise BraidGroupError(f"the order must list every edge of the graph exactly once "
+                              f"(0..{graph.num_edges - 1}), not {order!r}")
+    return order
+
+
+def _prepare(graph: Graph, n: int, discrete: bool, order, space: str = "UD"):
     """The graph to compute on (the smallest sufficient subdivision for a
     topological group), the order lifted to it, and the notes saying so."""
     notes: list[str] = []
+    if order is not None:
+        order = _check_order(graph, order)
     H = graph
     if not discrete and n >= 2 and not graph.is_sufficiently_subdivided(n):
         H, extended = _subdivision(graph, n)
@@ -298,17 +328,12 @@ def _prepare(graph: Graph, n: int, discrete: bool, order):
     else:
         notes.append(f"discrete: pi_1 UD(G, {n}) of the graph as given")
     if order is not None and H is not graph:
-        if sorted(order) != list(range(graph.num_edges)):
-            raise BraidGroupError("the order must list every edge of the graph exactly once")
         # the pieces of each edge as default_order arranges them (a segment
         # joined in one step), the edges in the order given
         rank = {f: i for i, f in enumerate(order)}
         within = {j: i for i, j in enumerate(default_order(H))}
         order = sorted(range(H.num_edges), key=lambda j: (rank[H.origin[j]], within[j]))
-    if n > H.num_vertices:
-        raise BraidGroupError(f"UD(G, {n}) is empty: {counted(n, 'robot')} need{'s' if n == 1 else ''} "
-                              f"{counted(n, 'distinct vertex', 'distinct vertices')}, but the graph "
-                              f"has {H.num_vertices}")
+    _check_fits(H, n, space)
     return H, order, notes
 
 

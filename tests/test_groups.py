@@ -121,3 +121,40 @@ def test_topological_subdivision_depends_on_the_graph_only():
     assert fresh.graph == after.graph and fresh.graph.is_sufficiently_subdivided(3)
     assert after.abelian_invariants() == fresh.abelian_invariants()
     assert any("extends" in line for line in after.trace)
+
+
+def test_cube_method_computes_the_component_of_the_base():
+    # a segment a - b and a triod: two robots on the triod's leaves 1, 2 swap
+    # (B = Z), two on the segment cannot move (B = 1); the cube method used to
+    # ignore the base and compute the component of the first vertices
+    G = Graph.from_edges(["a", "b", "1", "2", "3", "c"], [("a", "b"), ("c", "1"), ("c", "2"), ("c", "3")])
+    for method in ("kurlin", "cube"):
+        B = braid_group(G, 2, discrete=True, base=["1", "2"], method=method)
+        assert B.base == ("1", "2")
+        assert B.simplified().abelian_invariants() == [0]
+        assert braid_group(G, 2, discrete=True, base=["a", "b"], method=method).abelian_invariants() == []
+    from braidlang.groups import BraidGroupError, pure_braid_group
+    with pytest.raises(BraidGroupError, match="the base configuration has 1 robot, not 2"):
+        braid_group(G, 2, discrete=True, base=["1"], method="cube")
+    with pytest.raises(BraidGroupError, match="the base configuration has 1 robot, not 2"):
+        pure_braid_group(G, 2, discrete=True, base=["1"], method="cube")
+
+
+def test_empty_spaces_and_bad_orders_are_named_for_each_method():
+    from braidlang.families import path_graph
+    from braidlang.groups import BraidGroupError, pure_braid_group
+    P = path_graph(2)  # 3 vertices
+    msg = "{}(G, 5) is empty: 5 robots need 5 distinct vertices, but the graph has 3"
+    for method in ("kurlin", "cube"):
+        with pytest.raises(BraidGroupError) as e:
+            braid_group(P, 5, discrete=True, method=method)
+        assert str(e.value) == msg.format("UD")
+        with pytest.raises(BraidGroupError) as e:
+            pure_braid_group(P, 5, discrete=True, method=method)
+        assert str(e.value) == msg.format("OD")
+    K = complete_graph(3)
+    for bad in ("abc", 5, [0, 1, 1], [0, 1], [0, 1, 2.0], [True, 1, 2]):
+        for discrete in (True, False):
+            with pytest.raises(BraidGroupError, match="the order must"):
+                braid_group(K, 2, discrete=discrete, order=bad)
+    assert braid_group(K, 2, discrete=True, order=(2, 1, 0)).abelian_invariants() == [0]
