@@ -242,6 +242,7 @@ class _ToAST(Transformer):
     @v_args(meta=True)
     def for_stmt(self, meta, children):
         var, it, body = children
+        _not_a_keyword(var, self._tspan(var))
         return A.For(self._span(meta), str(var), it, body)
 
     @v_args(meta=True)
@@ -292,7 +293,9 @@ class _ToAST(Transformer):
 
     @v_args(meta=True)
     def name(self, meta, children):
-        return A.Name(self._span(meta), str(children[0]))
+        tok = children[0]
+        _not_a_keyword(tok, self._span(meta))
+        return A.Name(self._span(meta), str(tok))
 
     def args(self, children):
         return list(children)
@@ -329,11 +332,17 @@ class _ToAST(Transformer):
         return A.RecordExpr(self._span(meta), fields)
 
     def params(self, children):
+        for c in children:
+            if c.type == "NAME":
+                _not_a_keyword(c, self._tspan(c))
         names = [str(c) for c in children if c.type == "NAME"]
         variadic = any(c.type == "DOTS" for c in children)
         return (names, variadic)
 
     def locals(self, children):
+        for c in children:
+            if c.type == "NAME":
+                _not_a_keyword(c, self._tspan(c))
         return [str(c) for c in children if c.type == "NAME"]
 
     @v_args(meta=True)
@@ -355,6 +364,7 @@ class _ToAST(Transformer):
     @v_args(meta=True)
     def lambda1(self, meta, children):
         name, body = children
+        _not_a_keyword(name, self._tspan(name))
         span = self._span(meta)
         return A.FuncExpr(span, [str(name)], False, [], [A.Return(body.span, body)], is_lambda=True)
 
@@ -483,6 +493,27 @@ def _exact(decimal: str) -> str:
     return str(q.numerator) if q.denominator == 1 else f"{q.numerator}/{q.denominator}"
 
 
+# words the grammar reserves; where the parser does not expect one, lark's
+# contextual lexer reads it as a name ("fi;" was "Variable: 'fi' must have a
+# value"): that is a syntax error
+_RESERVED = frozenset(("if", "then", "elif", "else", "fi", "for", "in", "do", "od", "while",
+                       "repeat", "until", "function", "local", "return", "end", "break",
+                       "continue", "not", "and", "or", "mod", "rec", "true", "false", "fail",
+                       "quit", "graph"))
+_CLOSER_WORDS = {"end": "a 'function' or a 'graph' block", "fi": "an 'if'",
+                 "od": "a 'for' or 'while' loop", "until": "a 'repeat' loop"}
+
+
+def _not_a_keyword(tok, span: A.Span) -> None:
+    word = str(tok)
+    if word not in _RESERVED:
+        return
+    if word in _CLOSER_WORDS:
+        raise _SyntaxAt(f"unexpected '{word}': it closes {_CLOSER_WORDS[word]}, but none is open "
+                        f"here", span)
+    raise _SyntaxAt(f"'{word}' is a keyword and cannot be used as a name here", span)
+
+
 class _SyntaxAt(Exception):
     def __init__(self, message: str, span: A.Span):
         super().__init__(message)
@@ -601,6 +632,10 @@ def _syntax_error(source: str, file: str, err: UnexpectedInput) -> BraidlangErro
         msg = f"expected {describe_expected(err.expected)} but found {_found(tok)}"
         hint = _hint(source, tok, err.expected)
         opener = _unclosed(err)
+        if str(tok) in _CLOSER_WORDS and tok.type in _CLOSED_BY and opener is None:
+            # (inside another block, "expected 'fi' but found 'od'" says more)
+            msg = f"unexpected '{tok}': it closes {_CLOSER_WORDS[str(tok)]}, but none is open here"
+            hint = ""
         if not hint and opener is not None and opener.type == "GRAPH" and "END" in err.expected \
                 and _starts_statement(source, tok):
             # a graph block holds only steps: a statement there is the usual sign
@@ -688,6 +723,10 @@ def _hint(source: str, tok: Token, expected: set[str] = frozenset()) -> str:
         return "write = to compare and := to assign"
     if tok.value == "^":
         return "'^' is not associative, as in GAP: write (a^b)^c or a^(b^c)"
+    if tok.type == "COMMA" and source[:pos].rstrip().endswith((",", "[")) \
+            and _innermost_bracket(source, pos) == "[":
+        # GAP's [1,,3]: this grammar has no empty list entries
+        return "a list cannot have an empty entry here: leave a hole with Unbind(L[i]) or L[i] := ..."
     if tok.value in _COMPARISONS and "PLUS" in expected and not expected & {"NAME", "NUMBER"}:
         # a binary '+' fits, so an operand just ended: only a comparison before it
         # keeps this one out
@@ -698,6 +737,28 @@ def _hint(source: str, tok: Token, expected: set[str] = frozenset()) -> str:
         return "decimal numbers are not part of the language: numbers are exact integers and " \
                "rationals, write 3/2 for 1.5"
     return ""
+
+
+def _innermost_bracket(source: str, pos: int) -> str:
+    """The innermost of ( [ { still open at ``pos`` ('' if none); strings and
+    comments are skipped."""
+    stack: list[str] = []
+    i = 0
+    while i < pos:
+        c = source[i]
+        if c == '"':
+            i += 1
+            while i < pos and source[i] not in '"\n':
+                i += 2 if source[i] == "\\" else 1
+        elif c == "#":
+            while i < pos and source[i] != "\n":
+                i += 1
+        elif c in "([{":
+            stack.append(c)
+        elif c in ")]}" and stack:
+            stack.pop()
+        i += 1
+    return stack[-1] if stack else ""
 
 
 def _word_at(source: str, pos: int) -> str:
