@@ -57,6 +57,11 @@ def want_mutable_list(v, what: str = "the argument") -> list:
         return v
     if isinstance(v, Range):
         raise LanguageError(f"{what} is a range, which cannot be changed; use List(r) to make a list")
+    if isinstance(v, str):
+        hint = ('; build a new one: s := Concatenation(s, "more")'
+                if what.startswith(("Add", "Append")) else "")
+        raise LanguageError(f"{what} is a string, and strings cannot be changed in place "
+                            f"(unlike GAP){hint}")
     raise LanguageError(f"{what} must be a list, not {type_name(v)}")
 
 
@@ -140,6 +145,8 @@ def _display(interp, *args):
 
     Writes the long form of an object and a newline: a graph with its edges,
     a motion step by step, a presentation with its generators and relators."""
+    if not args:
+        raise LanguageError("wrong number of arguments (0); usage: Display(obj)")
     for a in args:
         interp.session.write(display_string(a) + "\n")
 
@@ -397,16 +404,28 @@ def _sortedlist(interp, L, f=None):
 def _set(interp, L):
     """Set(L)
 
-    The sorted list of the distinct elements of L."""
+    The sorted list of the distinct elements of L.  Graphs, motions, words and
+    groups are sorted by the fixed order of LANGUAGE.md section 3; equal ones appear once."""
     items = want_list(L, "Set's argument")
+    if all(type(x) is int or type(x) is str for x in items) and \
+            (all(type(x) is int for x in items) or all(type(x) is str for x in items)):
+        return sorted(set(items))  # the common case, at Python's speed
+    keyed = [(sort_key(x), x) for x in items]
     try:
-        items.sort(key=sort_key)
+        keyed.sort(key=lambda kx: kx[0])
+        out: list = []
+        run: list = []  # the elements kept so far that no order tells apart
+        last = None
+        for k, x in keyed:
+            if last is not None and last < k:
+                run = []
+            elif any(interp.equal(y, x) is not False for y in run):
+                continue
+            last = k
+            run.append(x)
+            out.append(x)
     except TypeError as e:
         raise LanguageError(str(e)) from None
-    out: list = []
-    for x in items:
-        if not out or interp.equal(out[-1], x) is False:
-            out.append(x)
     return out
 
 
@@ -1117,8 +1136,8 @@ def _randomsource(interp, seed=None):
     """RandomSource(seed)
 
     A random number generator; the same seed gives the same numbers."""
-    if seed is not None and not isinstance(seed, (int, str)):
-        raise LanguageError("the seed must be an integer or a string")
+    if seed is not None and (not isinstance(seed, (int, str)) or isinstance(seed, bool)):
+        raise LanguageError(f"the seed must be an integer or a string, not {type_name(seed)}")
     return RandomSource(seed)
 
 
@@ -1232,6 +1251,292 @@ def _idfunc(interp, x):
 
     x itself."""
     return x
+
+
+# ------------------------------------------------- more of GAP's everyday functions
+@builtin("IsEvenInt")
+def _isevenint(interp, n):
+    """IsEvenInt(n)
+
+    true if n is an even integer (false for a rational that is not an integer)."""
+    if isinstance(n, Fraction):
+        return False
+    return want_int(n, "IsEvenInt's argument") % 2 == 0
+
+
+@builtin("IsOddInt")
+def _isoddint(interp, n):
+    """IsOddInt(n)
+
+    true if n is an odd integer (false for a rational that is not an integer)."""
+    if isinstance(n, Fraction):
+        return False
+    return want_int(n, "IsOddInt's argument") % 2 == 1
+
+
+@builtin("IsPosInt")
+def _isposint(interp, x):
+    """IsPosInt(obj)
+
+    true for integers greater than 0."""
+    return is_int(x) and x > 0
+
+
+def _want_plain_list(L, what: str) -> list:
+    if isinstance(L, list) and HOLE in L:
+        raise LanguageError(f"{what} must be a list without holes")
+    return want_list(L, what)
+
+
+@builtin("IsSortedList")
+def _issortedlist(interp, L):
+    """IsSortedList(L)
+
+    true if the elements of the list L are in increasing order (repeats allowed)."""
+    items = _want_plain_list(L, "IsSortedList's argument")
+    try:
+        return all(not less(b, a) for a, b in zip(items, items[1:]))
+    except TypeError as e:
+        raise LanguageError(str(e)) from None
+
+
+@builtin("IsSSortedList")
+def _isssortedlist(interp, L):
+    """IsSSortedList(L)
+
+    true if the elements of the list L are in strictly increasing order (L is a set, as Set makes)."""
+    items = _want_plain_list(L, "IsSSortedList's argument")
+    try:
+        return all(less(a, b) for a, b in zip(items, items[1:]))
+    except TypeError as e:
+        raise LanguageError(str(e)) from None
+
+
+@builtin("IsDuplicateFree")
+def _isduplicatefree(interp, L):
+    """IsDuplicateFree(L)
+
+    true if no element of the list L appears twice."""
+    items = _want_plain_list(L, "IsDuplicateFree's argument")
+    seen: list = []
+    for x in items:
+        if any(interp.equal(x, y) for y in seen):
+            return False
+        seen.append(x)
+    return True
+
+
+@builtin("IsDuplicateFreeList")
+def _isduplicatefreelist(interp, L):
+    """IsDuplicateFreeList(L)
+
+    The same as IsDuplicateFree(L)."""
+    return _isduplicatefree(interp, L)
+
+
+def _want_set(interp, S, what: str) -> list:
+    S = want_mutable_list(S, what)
+    if not _isssortedlist(interp, S):
+        raise LanguageError(f"{what} must be a set (strictly sorted, as Set makes it)")
+    return S
+
+
+@builtin("AddSet")
+def _addset(interp, S, x):
+    """AddSet(S, x)
+
+    Adds x to the set S (a strictly sorted list, as Set makes) at its place, if it is not there; returns nothing."""
+    S = _want_set(interp, S, "AddSet's first argument")
+    try:
+        i = 0
+        while i < len(S) and less(S[i], x):
+            i += 1
+        if i < len(S) and not less(x, S[i]) and interp.equal(S[i], x):
+            return NO_VALUE
+    except TypeError as e:
+        raise LanguageError(str(e)) from None
+    S.insert(i, x)
+    return NO_VALUE
+
+
+@builtin("RemoveSet")
+def _removeset(interp, S, x):
+    """RemoveSet(S, x)
+
+    Removes x from the set S (a strictly sorted list) if it is there; returns nothing."""
+    S = _want_set(interp, S, "RemoveSet's first argument")
+    for i, y in enumerate(S):
+        if interp.equal(x, y):
+            del S[i]
+            break
+    return NO_VALUE
+
+
+@builtin("PositionsProperty")
+def _positionsproperty(interp, L, f):
+    """PositionsProperty(L, f)
+
+    The positions of the elements of L for which f is true."""
+    want_func(f, "PositionsProperty's second argument")
+    out = []
+    items = L if isinstance(L, list) else want_list(L)
+    for i, x in enumerate(items):
+        if x is not HOLE and want_bool(interp, f, x):
+            out.append(i + 1)
+    return out
+
+
+def _position_extreme(interp, L, f, what: str, better):
+    items = L if isinstance(L, list) else want_list(L, f"{what}'s first argument")
+    if f is not None:
+        want_func(f, f"{what}'s second argument")
+    best, pos = None, Fail
+    try:
+        for i, x in enumerate(items):
+            if x is HOLE:
+                continue
+            y = interp.call(f, x) if f is not None else x
+            if pos is Fail or better(best, y):
+                best, pos = y, i + 1
+    except TypeError as e:
+        raise LanguageError(str(e)) from None
+    return pos  # fail for an empty list, as in GAP
+
+
+@builtin("PositionMaximum")
+def _positionmaximum(interp, L, f=None):
+    """PositionMaximum(L) or PositionMaximum(L, f)
+
+    The first position of a largest element of L (of f applied to the elements); fail if L is empty."""
+    return _position_extreme(interp, L, f, "PositionMaximum", lambda best, y: less(best, y))
+
+
+@builtin("PositionMinimum")
+def _positionminimum(interp, L, f=None):
+    """PositionMinimum(L) or PositionMinimum(L, f)
+
+    The first position of a smallest element of L (of f applied to the elements); fail if L is empty."""
+    return _position_extreme(interp, L, f, "PositionMinimum", lambda best, y: less(y, best))
+
+
+@builtin("PositionSublist")
+def _positionsublist(interp, L, sub, start=0):
+    """PositionSublist(L, sub) or PositionSublist(L, sub, from)
+
+    The first position after `from` where the list (string) sub starts in L, or fail."""
+    want_int(start, "PositionSublist's third argument")
+    if isinstance(L, str) and isinstance(sub, str):
+        i = L.find(sub, max(start, 0))
+        return Fail if i < 0 else i + 1
+    items, part = want_list(L, "PositionSublist's first argument"), \
+        want_list(sub, "PositionSublist's second argument")
+    for i in range(max(start, 0), len(items) - len(part) + 1):
+        if all(interp.equal(items[i + j], y) for j, y in enumerate(part)):
+            return i + 1
+    return Fail
+
+
+@builtin("Compacted")
+def _compacted(interp, L):
+    """Compacted(L)
+
+    A new list with the bound entries of L, without its holes."""
+    if not isinstance(L, list):
+        return want_list(L, "Compacted's argument")
+    return [x for x in L if x is not HOLE]
+
+
+@builtin("Iterated")
+def _iterated(interp, L, f):
+    """Iterated(L, f)
+
+    f(...f(f(L[1], L[2]), L[3])..., L[n]): the elements of L combined by f from the left."""
+    items = want_list(L, "Iterated's first argument")
+    want_func(f, "Iterated's second argument")
+    if not items:
+        raise LanguageError("Iterated of an empty list is not defined")
+    acc = items[0]
+    for x in items[1:]:
+        acc = interp.call(f, acc, x)
+    return acc
+
+
+@builtin("RootInt")
+def _rootint(interp, n, k=2):
+    """RootInt(n) or RootInt(n, k)
+
+    The integer part of the k-th root of the integer n (the square root by default; n >= 0, or k odd)."""
+    n = want_int(n, "RootInt's first argument")
+    k = want_int(k, "RootInt's second argument")
+    if k < 1:
+        raise LanguageError(f"the root must be a positive integer, not {k}")
+    if n < 0:
+        if k % 2 == 0:
+            raise LanguageError(f"an even root of a negative number ({n}) is not an integer")
+        return -_rootint(interp, -n, k)
+    if k == 1 or n < 2:
+        return n
+    from math import isqrt
+    if k == 2:
+        return isqrt(n)
+    lo, hi = 1, 1 << (n.bit_length() // k + 1)
+    while lo < hi:  # the largest r with r^k <= n
+        mid = (lo + hi + 1) // 2
+        if mid ** k <= n:
+            lo = mid
+        else:
+            hi = mid - 1
+    return lo
+
+
+@builtin("LogInt")
+def _logint(interp, n, base):
+    """LogInt(n, base)
+
+    The largest integer e with base^e <= n (n >= 1, base >= 2)."""
+    n = want_int(n, "LogInt's first argument")
+    b = want_int(base, "LogInt's second argument")
+    if n < 1 or b < 2:
+        raise LanguageError(f"LogInt needs n >= 1 and base >= 2, not n = {n}, base = {b}")
+    e, p = 0, b
+    while p <= n:
+        e, p = e + 1, p * b
+    return e
+
+
+@builtin("PowerMod")
+def _powermod(interp, r, e, m):
+    """PowerMod(r, e, m)
+
+    r^e mod m for integers (e may be negative when r is invertible mod m)."""
+    r = want_int(r, "PowerMod's first argument")
+    e = want_int(e, "PowerMod's second argument")
+    m = want_int(m, "PowerMod's third argument")
+    if m == 0:
+        raise LanguageError("PowerMod: the modulus must not be 0")
+    try:
+        return pow(r, e, abs(m))
+    except ValueError:
+        raise LanguageError(f"{r} is not invertible modulo {m}") from None
+
+
+@builtin("DivisorsInt")
+def _divisorsint(interp, n):
+    """DivisorsInt(n)
+
+    The positive divisors of the integer n (n <> 0), in increasing order."""
+    n = abs(want_int(n, "DivisorsInt's argument"))
+    if n == 0:
+        raise LanguageError("0 has infinitely many divisors")
+    primes = _factors(interp, n) if n > 1 else []
+    divs = [1]
+    i = 0
+    while i < len(primes):
+        p, k = primes[i], 0
+        while i < len(primes) and primes[i] == p:
+            i, k = i + 1, k + 1
+        divs = [d * p ** j for d in divs for j in range(k + 1)]
+    return sorted(divs)
 
 
 # ----------------------------------------------------------- special forms

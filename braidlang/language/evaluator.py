@@ -726,7 +726,32 @@ class Interpreter:
             v = self.globals.get(name, UNBOUND)
             if v is not UNBOUND:
                 return v
-        raise self.error(node, f"Variable: '{name}' must have a value")
+        near = self.similar_name(name)
+        raise self.error(node, f"Variable: '{name}' must have a value"
+                               + (f" (did you mean {near}?)" if near else ""))
+
+    def similar_name(self, name: str) -> str:
+        """A bound name, builtin or stdlib function spelt like ``name``
+        (another case, or a letter or two different), or ''."""
+        if len(name) < 3:
+            return ""
+        names = set(self.globals) | set(self.builtins)
+        f = self.frame
+        while f is not None:
+            names.update(k for k, v in f.vars.items() if v is not UNBOUND)
+            f = f.parent
+        try:
+            names.update(self.session._stdlib())
+        except Exception:
+            pass
+        names.discard(name)
+        low = name.lower()
+        same = sorted(n for n in names if n.lower() == low)
+        if same:
+            return same[0]
+        import difflib
+        close = difflib.get_close_matches(name, sorted(names), n=1, cutoff=0.85)
+        return close[0] if close else ""
 
     def ev_name(self, node: A.Name):
         f = self.frame
@@ -937,6 +962,19 @@ class Interpreter:
     def equal(self, a, b, node=None) -> bool:
         if isinstance(a, GroupWord) and isinstance(b, GroupWord):
             return self.words_equal(a, b, node)
+        # lists and records holding words compare their words as group
+        # elements too ([g^2] = [g*g] as g^2 = g*g)
+        if type(a) is list and type(b) is list:
+            if a is b:
+                return True
+            if len(a) != len(b):
+                return False
+            return all((x is HOLE) == (y is HOLE) and (x is HOLE or self.equal(x, y, node))
+                       for x, y in zip(a, b))
+        if isinstance(a, Record) and isinstance(b, Record):
+            if a is b:
+                return True
+            return a.keys() == b.keys() and all(self.equal(a[k], b[k], node) for k in a)
         return equal(a, b)
 
     def words_equal(self, a: GroupWord, b: GroupWord, node) -> bool:
@@ -1145,8 +1183,9 @@ class Interpreter:
                                    f"({e})") from None
         except TypeError as e:
             if f.wants_interp and _arity_problem(e):
+                usage = (f.doc or "").strip().split("\n", 1)[0].strip()
                 raise self.error(node, f"{f.name}: wrong number of arguments ({len(args)}); "
-                                       f"see ?{f.name}") from None
+                                       + (f"usage: {usage}" if usage else f"see ?{f.name}")) from None
             raise self.error(node, f"{f.name}: {e}") from None
         except Exception as e:
             msg = str(e) or type(e).__name__

@@ -172,7 +172,9 @@ class RandomSource:
         self.rng = random.Random(seed)
 
     def __repr__(self) -> str:
-        return f"<random source with seed {self.seed}>"
+        if self.seed is None:
+            return "<random source>"
+        return f"<random source with seed {view(self.seed)}>"
 
 
 class GroupWord:
@@ -400,8 +402,8 @@ def display_string(v: Any) -> str:
     """The text ``Display`` writes (without the final newline)."""
     if isinstance(v, str):
         return v
-    if isinstance(v, Record) and v:  # GAP's Display: one component a line
-        return "rec(\n" + ",\n".join(f"  {k} := {view(x)}" for k, x in v.items()) + " )"
+    if isinstance(v, Record) or (isinstance(v, list) and _holds_record(v)):
+        return _display_nested(v, 0, 0)
     # graphs, motions and presentations are shown with the language's edge
     # numbers (from 1), so the text matches Edges(G)[k] and the letters +-k
     kind = type(v).__name__
@@ -420,6 +422,41 @@ def display_string(v: Any) -> str:
         if isinstance(out, str):
             return out
     return view(v)
+
+
+def _holds_record(L: list) -> bool:
+    return any(isinstance(x, Record) and x for x in L)
+
+
+def _display_nested(v: Any, indent: int, depth: int) -> str:
+    """Display of a record: one component a line, ``name := value``, the value
+    as Display shows it (a string without quotes, its further lines indented
+    under the component; a record, or a list of records, again one component a
+    line, indented); other values as View shows them."""
+    if depth > 100:
+        return "~"
+    pad = " " * (indent + 2)
+    if isinstance(v, Record):
+        if not v:
+            return "rec(  )"
+        parts = []
+        for k, x in v.items():
+            if isinstance(x, str):
+                first, *rest = x.split("\n")
+                text = "\n".join([first] + [pad + line if line else "" for line in rest])
+            else:
+                text = _display_nested(x, indent + 2, depth + 1)
+            parts.append(f"{pad}{k} := {text}")
+        return "rec(\n" + ",\n".join(parts) + " )"
+    if isinstance(v, list) and _holds_record(v):
+        parts = []
+        for x in v:
+            if x is HOLE:
+                parts.append(pad.rstrip())
+            else:
+                parts.append(pad + _display_nested(x, indent + 2, depth + 1))
+        return "[\n" + ",\n".join(parts) + " ]"
+    return view(v, depth)
 
 
 def _display_presentation(P, limit: int = 4) -> str:
@@ -462,6 +499,8 @@ def equal(a: Any, b: Any) -> bool:
         return all(equal(x, y) for x, y in zip(a, b))
     if isinstance(a, Record) and isinstance(b, Record):
         return a.keys() == b.keys() and all(equal(a[k], b[k]) for k in a)
+    if isinstance(a, GroupWord) and isinstance(b, GroupWord):
+        return a.group is b.group and a.letters == b.letters
     if type(a) is not type(b):
         return False
     try:
@@ -470,7 +509,8 @@ def equal(a: Any, b: Any) -> bool:
         return a is b
 
 
-_KIND_ORDER = {"number": 0, "bool": 1, "fail": 2, "string": 3, "list": 4, "record": 5}
+_KIND_ORDER = {"number": 0, "bool": 1, "fail": 2, "string": 3, "list": 4, "record": 5,
+               "graph": 6, "motion": 7, "word": 8, "group": 9}
 
 
 def _kind(v: Any) -> str:
@@ -486,12 +526,83 @@ def _kind(v: Any) -> str:
         return "list"
     if isinstance(v, Record):
         return "record"
+    if isinstance(v, GroupWord):
+        return "word"
+    n = type(v).__name__
+    if n == "Graph" and hasattr(v, "vertices") and hasattr(v, "edges"):
+        return "graph"
+    if n == "Motion" and hasattr(v, "word") and hasattr(v, "start_idx"):
+        return "motion"
+    if _is_presentation(v):
+        return "group"
     return "other"
+
+
+# Graphs, motions, words and groups have no order of their own; Set and
+# sorting use a fixed total order by these keys (documented in LANGUAGE.md,
+# section 3).  Equal values always have equal keys, so Set collapses them.
+def _graph_key(G) -> tuple:
+    """Fewer vertices first, then fewer edges, then the vertex names and the
+    edges in their order (equal graphs: the same vertices and edges)."""
+    return (len(G.vertices), len(G.edges), tuple(G.vertices), tuple(G.edges))
+
+
+def _motion_key(m) -> tuple:
+    """Unordered before ordered, then by graph, fewer steps first, then the
+    start and the steps (equal motions: the same graph, start and steps)."""
+    return (bool(m.ordered), _graph_key(m.graph), len(m.word), tuple(m.start_idx), tuple(m.word))
+
+
+def _group_key(P) -> tuple:
+    """Fewer generators first, then fewer relators, the generator names, the
+    relators' letters, the robots and the graph.  Different groups can share a
+    key: they are then neither smaller nor larger than each other."""
+    letters = tuple(tuple(getattr(r, "letters", ())) for r in P.relators)
+    graph = getattr(P, "graph", None)
+    return (len(P.generators), len(P.relators), tuple(generator_names(P)), letters,
+            bool(getattr(P, "ordered", False)), getattr(P, "robots", 0) or 0,
+            _graph_key(graph) if graph is not None else ())
+
+
+def _word_key(w: "GroupWord") -> tuple:
+    """Words of one group are ordered by a normal form, shorter first: for a
+    braid group the normal form of the word's motion (its edge letters; so
+    words that are equal as group elements have one key), for a free group
+    the reduced word."""
+    P = w.group
+    gens = getattr(P, "generators", None) or []
+    if getattr(P, "relators", None) or any(getattr(g, "motion", None) is not None for g in gens):
+        if not gens or any(getattr(g, "motion", None) is None for g in gens):
+            raise TypeError("cannot order words of this group: its generators carry no motions, "
+                            "so equal elements cannot be recognised")
+        from ..homotopy import normal_form
+        from .builtins_library import word_motion
+        m = word_motion(w)
+        nf = tuple(normal_form(m.graph, m.word))
+    else:
+        nf = w.letters
+    # as GAP orders free group words: shorter first, then letter by letter with
+    # g1 < g1^-1 < g2 < g2^-1 < ...
+    return (_group_key(P) if _is_presentation(P) else (), len(nf),
+            tuple((abs(x), x < 0) for x in nf))
+
+
+def _order_key(v: Any, kind: str) -> tuple:
+    if kind == "graph":
+        return _graph_key(v)
+    if kind == "motion":
+        return _motion_key(v)
+    if kind == "group":
+        return _group_key(v)
+    return _word_key(v)
 
 
 def less(a: Any, b: Any) -> bool:
     """GAP's ``<``: numbers, strings and lists (lexicographically); values of
-    different kinds in a fixed order (numbers < booleans < fail < strings < lists)."""
+    different kinds in a fixed order (numbers < booleans < fail < strings <
+    lists < records < graphs < motions < words < groups).  Graphs, motions,
+    words and groups are ordered by a fixed key (:func:`_graph_key` ...), so
+    that ``Set`` and ``Sort`` work on them; functions have no order."""
     ka, kb = _kind(a), _kind(b)
     if ka != kb:
         if ka in _KIND_ORDER and kb in _KIND_ORDER:
@@ -507,27 +618,57 @@ def less(a: Any, b: Any) -> bool:
         for x, y in zip(a, b):
             if equal(x, y):
                 continue
-            return less(x, y)
+            if less(x, y):
+                return True
+            if less(y, x):
+                return False
+            # neither smaller nor larger (two groups with one key): go on
         return len(a) < len(b)
     if ka == "record":
-        return sorted(a.items(), key=lambda kv: kv[0]) < sorted(b.items(), key=lambda kv: kv[0])
+        # GAP's order of records: component by component, names sorted; a
+        # name that is smaller, then a value that is smaller, decides
+        na, nb = sorted(a), sorted(b)
+        for x, y in zip(na, nb):
+            if x != y:
+                return x < y
+            if equal(a[x], b[y]):
+                continue
+            if less(a[x], b[y]):
+                return True
+            if less(b[y], a[x]):
+                return False
+        return len(na) < len(nb)
+    if ka in _KIND_ORDER:
+        return _order_key(a, ka) < _order_key(b, ka)
     raise TypeError(f"cannot compare {type_name(a)} with {type_name(b)}")
 
 
-def _cmp(x: Any, y: Any) -> int:
-    return -1 if less(x, y) else (1 if less(y, x) else 0)
+class _SortKey:
+    """A key for Python's sort consistent with :func:`less`; the order key of a
+    graph, motion, word or group is computed once per sort, not per comparison
+    (a word's key is the normal form of its motion)."""
+
+    __slots__ = ("v", "kind", "key")
+
+    def __init__(self, v: Any):
+        self.v = v
+        self.kind = _kind(v)
+        self.key = None
+
+    def _k(self) -> tuple:
+        if self.key is None:
+            self.key = _order_key(self.v, self.kind)
+        return self.key
+
+    def __lt__(self, other: "_SortKey") -> bool:
+        if self.kind == other.kind and self.kind in _KIND_ORDER and _KIND_ORDER[self.kind] > 5:
+            return self._k() < other._k()
+        return less(self.v, other.v)
 
 
-def sort_key(v: Any):
+def sort_key(v: Any) -> _SortKey:
     """A key for Python's sort consistent with :func:`less`."""
-    global _SORT_KEY
-    if _SORT_KEY is None:
-        from functools import cmp_to_key
-        _SORT_KEY = cmp_to_key(_cmp)
-    return _SORT_KEY(v)
-
-
-_SORT_KEY = None
+    return _SortKey(v)
 
 
 # ------------------------------------------------------ Python conversions
