@@ -2,6 +2,8 @@
 
 >>> counted(1, "robot"), counted(3, "vertex", "vertices")
 ('1 robot', '3 vertices')
+>>> configuration(["a", "v"]), configuration(["1,1", "1,2"])
+('[a, v]', '["1,1", "1,2"]')
 """
 from __future__ import annotations
 
@@ -24,3 +26,15 @@ def listing(words) -> str:
 def vertices_and_edges(num_vertices: int, num_edges: int) -> str:
     """``3 vertices and 1 edge``."""
     return f"{counted(num_vertices, 'vertex', 'vertices')} and {counted(num_edges, 'edge')}"
+
+
+def configuration(names) -> str:
+    """Robots' places for a message: ``[a, v]``; a name that would make the
+    list ambiguous (a comma, a space, a bracket or a quote in it, as grid
+    vertices ``1,1`` have) is quoted."""
+    def one(name: str) -> str:
+        name = str(name)
+        if not name or any(c in name for c in ', []"'):
+            return '"' + name.replace("\\", "\\\\").replace('"', '\\"') + '"'
+        return name
+    return "[" + ", ".join(one(w) for w in names) + "]"

@@ -23,6 +23,7 @@ from __future__ import annotations
 from numbers import Integral
 from typing import Sequence
 
+from .english import configuration
 from .graph import Graph
 from .motion import Motion, MotionError
 
@@ -156,8 +157,8 @@ def is_null_homotopic(loop: Motion) -> bool:
     if not isinstance(loop, Motion):
         raise TypeError(f"is_null_homotopic takes a motion, not {type(loop).__name__}")
     if not loop.is_loop:
-        raise MotionError(f"the motion is not a loop: it starts at {list(loop.start)} and ends at "
-                          f"{list(loop.end)}")
+        raise MotionError(f"the motion is not a loop: it starts at {configuration(loop.start)} "
+                          f"and ends at {configuration(loop.end)}")
     return Pile(loop.graph).extend(loop.word).is_empty()
 
 
@@ -170,6 +171,6 @@ def are_homotopic(m1: Motion, m2: Motion) -> bool:
     if m1.graph != m2.graph:
         raise MotionError("the motions live on different graphs")
     if m1.start_idx != m2.start_idx or m1.end_idx != m2.end_idx:
-        raise MotionError(f"the motions do not have the same ends: {list(m1.start)} -> {list(m1.end)} "
-                          f"and {list(m2.start)} -> {list(m2.end)}")
+        raise MotionError(f"the motions do not have the same ends: {configuration(m1.start)} -> "
+                          f"{configuration(m1.end)} and {configuration(m2.start)} -> {configuration(m2.end)}")
     return Pile(m1.graph).extend(m1.word).key() == Pile(m2.graph).extend(m2.word).key()

@@ -22,6 +22,7 @@ from __future__ import annotations
 import json
 from typing import Iterable, Iterator, Sequence
 
+from .english import configuration
 from .graph import Graph, GraphError
 
 
@@ -291,7 +292,7 @@ class Motion:
         self._check_same_space(other)
         if self.end_idx != other.start_idx:
             raise MotionError(f"cannot compose: the first motion ends at {list(self.end)} but the "
-                              f"second starts at {list(other.start)}")
+                              f"second starts at {configuration(other.start)}")
         m = Motion(self.graph, self.start_idx, self.word + other.word, self.ordered, check=False)
         m._end = other.end_idx
         return m
@@ -445,7 +446,7 @@ class Motion:
                 lines.append(f"{who} runs around loop edge {k + edge_base}")
             else:
                 lines.append(f"{who} moves along edge {k + edge_base} to {g.name(b)}")
-        return "\n".join(lines) if lines else f"the robots stay at {list(self.start)}"
+        return "\n".join(lines) if lines else f"the robots stay at {configuration(self.start)}"
 
     def __repr__(self) -> str:
         kind = "ordered motion" if self.ordered else "motion"
@@ -553,4 +554,4 @@ def _is_index(x) -> bool:
 
 
 def _names(graph: Graph, cfg: Iterable[int]) -> str:
-    return "[" + ", ".join(graph.vertices[i] for i in cfg) + "]"
+    return configuration(graph.vertices[i] for i in cfg)

@@ -22,7 +22,7 @@ import re
 from dataclasses import dataclass
 from typing import Any, Callable, Iterable, Sequence
 
-from .english import counted, listing, vertices_and_edges
+from .english import configuration, counted, listing, vertices_and_edges
 from .words import Word, cyclic_reduce, syllables
 
 FORMAT = "braidlang-presentation/1"
@@ -226,8 +226,8 @@ class Presentation:
                     "make the loop on that graph")
             raise PresentationError("the loop lives on a different graph")
         if self.base is not None and tuple(loop.start) != self.base:
-            raise PresentationError(f"the loop starts at {list(loop.start)}, but the base "
-                                    f"configuration is {list(self.base)}")
+            raise PresentationError(f"the loop starts at {configuration(loop.start)}, but the base "
+                                    f"configuration is {configuration(self.base)}")
         w = self.rewriter(loop)
         w = w if isinstance(w, Word) else Word(w)
         if self._substitution is not None:
@@ -547,11 +547,11 @@ def _document_motion(name: str, m, graph, base: tuple[int, ...] | None, ordered:
         motion = Motion.from_json(graph, m, ordered)
     except (MotionError, GraphError) as e:
         raise PresentationError(f"generator {name!r}: bad motion: {e}") from None
-    want = [graph.name(i) for i in base]
+    want = configuration(graph.name(i) for i in base)
     for what, c in (("starts", motion.start_idx), ("ends", motion.end_idx)):
         if c != base:
             raise PresentationError(f"generator {name!r}: its motion {what} at "
-                                    f"{[graph.name(i) for i in c]}, not at the base {want} "
+                                    f"{configuration(graph.name(i) for i in c)}, not at the base {want} "
                                     "(a generator's motion is a loop at the base)")
     return motion
 

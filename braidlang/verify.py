@@ -31,7 +31,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from .english import counted
+from .english import configuration, counted
 from .motion import Motion, MotionError
 
 MAX_CELLS: int | None = None  # no limit: the Morse complex is small where UD(G, n) is not
@@ -39,9 +39,12 @@ MAX_CELLS: int | None = None  # no limit: the Morse complex is small where UD(G,
 
 @dataclass
 class VerificationReport:
-    """The outcome of :func:`verify`: ``checks`` are ``(name, passed, detail)``."""
+    """The outcome of :func:`verify`: ``checks`` are ``(name, passed, detail)``;
+    ``skipped`` names the checks that were not run (a check after a failed one
+    counts as failed, one skipped for size as passed), shown as ``[skip]``."""
 
     checks: list[tuple[str, bool, str]] = field(default_factory=list)
+    skipped: list[str] = field(default_factory=list)
 
     @property
     def ok(self) -> bool:
@@ -53,10 +56,14 @@ class VerificationReport:
     def add(self, name: str, passed: bool, detail: str) -> None:
         self.checks.append((name, bool(passed), detail))
 
+    def skip(self, name: str, passed: bool, reason: str) -> None:
+        self.add(name, passed, f"skipped: {reason}")
+        self.skipped.append(name)
+
     def __str__(self) -> str:
         lines = [f"verification {'passed' if self.ok else 'FAILED'}"]
         for name, passed, detail in self.checks:
-            mark = "ok  " if passed else "FAIL"
+            mark = "skip" if name in self.skipped else "ok  " if passed else "FAIL"
             lines.append(f"  [{mark}] {name}: {detail}")
         return "\n".join(lines)
 
@@ -97,7 +104,7 @@ def verify(presentation, *, max_cells: int | None = MAX_CELLS, method: str = "mo
         try:
             base_idx = Motion(graph, P.base, (), P.ordered).start_idx
         except (MotionError, ValueError) as err:
-            problems.append(f"bad base configuration {list(P.base)}: {err}")
+            problems.append(f"bad base configuration {configuration(P.base)}: {err}")
     if not problems:
         for g, m in zip(gens, motions):
             if m is None:
@@ -115,16 +122,16 @@ def verify(presentation, *, max_cells: int | None = MAX_CELLS, method: str = "mo
                 problems.append(f"{g.name}: {err}")
                 continue
             if m.start_idx != base_idx or m.end_idx != base_idx:
-                problems.append(f"{g.name} runs from {list(m.start)} to {list(m.end)}, not a loop at "
-                                f"{list(P.base)}")
+                problems.append(f"{g.name} runs from {configuration(m.start)} to {configuration(m.end)}, "
+                                f"not a loop at {configuration(P.base)}")
     loops_ok = not problems
     report.add("generators are loops at the base", loops_ok,
-               (f"the generator motion is a valid loop at {list(P.base or ())}" if len(gens) == 1 else
-                f"all {len(gens)} generator motions are valid loops at {list(P.base or ())}")
+               (f"the generator motion is a valid loop at {configuration(P.base or ())}" if len(gens) == 1 else
+                f"all {len(gens)} generator motions are valid loops at {configuration(P.base or ())}")
                if loops_ok else "; ".join(problems[:5]) + (" ..." if len(problems) > 5 else ""))
     if not loops_ok:
-        report.add("relators are null-homotopic", False, "skipped: the generators are not loops at the base")
-        report.add("abelianization is H_1", False, "skipped: the generators are not loops at the base")
+        report.skip("relators are null-homotopic", False, "the generators are not loops at the base")
+        report.skip("abelianization is H_1", False, "the generators are not loops at the base")
         return report
 
     # 2. relators are null-homotopic.  The generators are loops at the base
@@ -171,8 +178,7 @@ def verify(presentation, *, max_cells: int | None = MAX_CELLS, method: str = "mo
     if max_cells is not None:
         size = space.num_cells()
         if size > max_cells:
-            report.add("abelianization is H_1", True,
-                       f"skipped: complex too large ({size} cells > {max_cells})")
+            report.skip("abelianization is H_1", True, f"complex too large ({size} cells > {max_cells})")
             return report
     H = _homology(space, base_idx, method)
     inv_p = P.abelian_invariants()

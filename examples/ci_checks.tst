@@ -110,7 +110,7 @@ brd> start := ["1,1", "1,2", "1,3"];
 brd> goal := ["3,1", "3,2", "3,3"];
 [ "3,1", "3,2", "3,3" ]
 brd> best := PlanMotion(F, start, goal);
-<motion of 3 robots in 6 steps from [1,1, 1,2, 1,3] to [3,1, 3,2, 3,3]>
+<motion of 3 robots in 6 steps from ["1,1", "1,2", "1,3"] to ["3,1", "3,2", "3,3"]>
 brd> Check("optimal plan is optimal", Length(best) = MinimalNumberOfMoves(F, start, goal));
 ok  optimal plan is optimal
 brd> Check("paper's plan ends at the goal",

@@ -126,6 +126,6 @@ brd> Print("the swap, twice, as a word: ", Word(B, Motion(g)^2), "\n");
 the swap, twice, as a word: g1^2
 brd> Print("Verify(B): ", Verify(B).text, "\n");
 Verify(B): verification passed
-  [ok  ] generators are loops at the base: the generator motion is a valid loop at ['a', 'v']
+  [ok  ] generators are loops at the base: the generator motion is a valid loop at [a, v]
   [ok  ] relators are null-homotopic: all 0 relators are null-homotopic as motions
   [ok  ] abelianization is H_1: H_1 = Z from the Morse complex (1 critical configuration, 1 critical 1-cell, 0 critical squares); the abelianization is Z; the generators' classes generate H_1

@@ -102,3 +102,12 @@ def test_random_walks_are_valid_and_invert(nv, extra, n, steps, seed):
     back.validate()
     assert back.end == m.start and (m * back).is_loop
     assert Motion.from_json(G, m.to_json()) == m
+
+
+def test_repr_quotes_names_that_would_make_the_configuration_ambiguous():
+    from braidlang.families import grid
+    G = grid(2, 2)
+    m = Motion(G, ["1,1", "2,2"], [])
+    assert repr(m) == '<motion of 2 robots in 0 steps from ["1,1", "2,2"] to ["1,1", "2,2"] (a loop)>'
+    T = Graph.from_edges(["a", "v"], [("a", "v")])
+    assert repr(Motion(T, ["a"], [1])) == "<motion of 1 robot in 1 step from [a] to [v]>"

@@ -119,10 +119,10 @@ def test_base_must_hold_robots_vertices_of_the_graph():
 def test_generators_must_be_loops_at_the_base():
     d = small()
     d["generators"][0]["motion"] = {"configs": [["a"], ["b"]], "edges": [0]}
-    bad(d, "generator 'g1': its motion ends at ['b'], not at the base ['a'] "
+    bad(d, "generator 'g1': its motion ends at [b], not at the base [a] "
            "(a generator's motion is a loop at the base)")
     d["generators"][0]["motion"] = {"configs": [["b"], ["c"], ["b"]], "edges": [1, 1]}
-    bad(d, "generator 'g1': its motion starts at ['b'], not at the base ['a']")
+    bad(d, "generator 'g1': its motion starts at [b], not at the base [a]")
     d = small()
     d["base"] = None
     bad(d, "generator 'g1' has a motion, but 'base' is null")

@@ -279,3 +279,28 @@ def test_verify_b2_of_300_edge_graphs():
         B = braid_group(G, 2)
         r = verify(B)
         assert r.ok and "Morse complex" in r.checks[2][2], str(r)
+
+
+def test_checks_not_run_are_marked_skip_not_fail():
+    from braidlang.presentation import Presentation
+    rep = verify(Presentation(["a", "b"], [[1, 2, -1, -2]]))
+    assert not rep.ok
+    assert rep.skipped == ["relators are null-homotopic", "abelianization is H_1"]
+    lines = str(rep).splitlines()
+    assert lines[1] == "  [FAIL] generators are loops at the base: the presentation has no graph"
+    assert lines[2].startswith("  [skip] relators are null-homotopic: skipped: ")
+    assert lines[3].startswith("  [skip] abelianization is H_1: skipped: ")
+    # skipped for size: the report passes, and still says the check was not run
+    from braidlang.families import star
+    from braidlang.groups import braid_group
+    small = verify(braid_group(star(3), 2), max_cells=1)
+    assert small.ok and small.skipped == ["abelianization is H_1"]
+    assert "  [skip] abelianization is H_1: skipped: complex too large" in str(small)
+
+
+def test_report_names_configurations_without_python_quotes():
+    from braidlang.families import grid, star
+    from braidlang.groups import braid_group
+    assert "valid loop at [1, v]" in str(verify(braid_group(star(3), 2)))
+    rep = str(verify(braid_group(grid(2, 3), 2, discrete=True)))
+    assert 'valid loops at ["2,1", "2,2"]' in rep
