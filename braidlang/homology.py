@@ -660,7 +660,9 @@ class MorseHomology:
     """
 
     def __init__(self, space_or_graph: ConfigurationSpace | Graph, n: int | None = None,
-                 ordered: bool = False, base: Iterable | None = None, tree: str = "bfs"):
+                 ordered: bool = False, base: Iterable | None = None, tree: str = "bfs", *,
+                 bar=None):
+        # bar: a progress bar (braidlang.progress) advanced per critical square
         from .abelian import abelian_invariants
         space = _space(space_or_graph, n, ordered)
         self.space = space
@@ -696,6 +698,8 @@ class MorseHomology:
         crit2 = X.critical_cells(2)
         squares = 0
         for sq in crit2:
+            if bar is not None:
+                bar.advance()
             corner = X._norm(X.ends[~x][0] if x < 0 else x for x in sq)
             if X.flow0(corner) not in seen:
                 continue
@@ -722,11 +726,16 @@ class MorseHomology:
             raise MotionError("the motion is not a loop at the base configuration of this component")
         return self._coords(self.complex.chain_of_word(self._base_r, loop.word))
 
-    def generated_by(self, loops) -> bool:
-        """Whether the classes of the loops generate H_1."""
+    def generated_by(self, loops, bar=None) -> bool:
+        """Whether the classes of the loops generate H_1 (``bar``: a progress
+        bar advanced per loop)."""
         from .abelian import smith_invariants
         if self.num_basis == 0:
             return True
-        gens = [self.chain_of(m) for m in loops]
+        gens = []
+        for m in loops:
+            if bar is not None:
+                bar.advance()
+            gens.append(self.chain_of(m))
         inv, free = smith_invariants(self.rows + [g for g in gens if g], self.num_basis)
         return not inv and free == 0

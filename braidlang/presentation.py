@@ -256,9 +256,11 @@ class Presentation:
         ``search_length`` 60 gives fewer generators (near GAP's) at 3-4x the time."""
         if isinstance(search_length, bool) or not isinstance(search_length, int) or search_length < 0:
             raise PresentationError(f"search_length must be an integer >= 0, not {search_length!r}")
+        from .progress import progress
         from .tietze import simplify
-        new_rels, kept, subst = simplify(self.num_generators, [r.letters for r in self._relators],
-                                         search_length=search_length)
+        with progress("simplifying") as bar:  # long on big groups: show it, Ctrl-C stops it
+            new_rels, kept, subst = simplify(self.num_generators, [r.letters for r in self._relators],
+                                             search_length=search_length, bar=bar)
         gens = [self._generators[i] for i in kept]
         names = tuple(g.name for g in gens)
         subst = [w.with_names(names) for w in subst]

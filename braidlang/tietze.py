@@ -29,6 +29,7 @@ from __future__ import annotations
 import heapq
 from typing import Iterable, Sequence
 
+from .english import counted
 from .words import Word, cyclic_reduce
 
 
@@ -159,6 +160,7 @@ class _Tietze:
         self.touched: dict[int, int] = {}  # generator -> occurrence count before this operation
         self.best = float("inf")  # smallest total length seen: the growth budget's base
         self.searched_upto = 0  # relators with smaller ids were scanned by the last search round
+        self.bar = None  # a progress bar (braidlang.progress), advanced per unit of work
         for r in relators:
             w = [int(x) for x in r]
             for x in w:
@@ -292,6 +294,8 @@ class _Tietze:
                 # Fibonacci numbers: keep g rather than write them out
                 continue
             if cur <= 0 or self.total + cur <= expand_limit * best:
+                if self.bar is not None:
+                    self.bar.advance()
                 self.eliminate(g, rid)
                 self.refresh()
                 changed = True
@@ -331,7 +335,10 @@ class _Tietze:
         if not every:
             return False
         rels = self.rels
+        bar = self.bar
         for s in list(rels):
+            if bar is not None:
+                bar.advance()
             if s not in rels:
                 continue
             tables = every if s >= since else fresh
@@ -357,10 +364,17 @@ class _Tietze:
         return self.total < before
 
     # ---------------------------------------------------------------- run
+    def _say(self, what: str) -> None:
+        if self.bar is not None:
+            self.bar.set_message(f"{what}: {counted(sum(self.alive), 'generator')}, "
+                                 f"{counted(len(self.rels), 'relator')}")
+
     def run(self, expand_limit: float, search: bool, max_image: int, search_length: int = 15) -> None:
         while True:
+            self._say("eliminating")
             changed = self.eliminate_round(expand_limit, max_image)
             if search and self.rels:
+                self._say("shortening relators")
                 before = self.total
                 shrunk = self.search_round(search_length)
                 # another round after a search that gained under 0.1% costs a
@@ -399,7 +413,7 @@ class _Tietze:
 
 def simplify(num_generators: int, relators: Iterable[Sequence[int]], *, expand_limit: float = 1.5,
              search: bool = True, protected: Iterable[int] = (), max_image: int | None = None,
-             search_length: int = 15) -> tuple[list[Word], list[int], list[Word]]:
+             search_length: int = 15, bar=None) -> tuple[list[Word], list[int], list[Word]]:
     """Simplify <g_1..g_n | relators>.
 
     Returns ``(new_relators, kept_generators, substitution)``: the new relators
@@ -412,12 +426,15 @@ def simplify(num_generators: int, relators: Iterable[Sequence[int]], *, expand_l
     The substring search uses relators of length at most ``search_length`` as
     patterns: 15 is fast; 60 comes near GAP's ``SimplifiedFpGroup`` in size
     (B_4(K_5): 32 -> 7 generators) at about 3x the time (bench/simplify.py).
+    ``bar``: a progress bar (:mod:`braidlang.progress`) to advance, as
+    ``Presentation.simplified`` gives (the engine's inner simplifications do not).
 
     >>> rels, kept, subst = simplify(2, [[1, 1, 2], [2, 2, 2]])   # b = a^-2, b^3 = 1
     >>> kept, [str(r) for r in rels], str(subst[1])
     ([0], ['g1^6'], 'g1^-2')
     """
     T = _Tietze(num_generators, relators, protected)
+    T.bar = bar
     if max_image is None:
         max_image = 200_000 + 50 * num_generators
     T.run(expand_limit, search, max(max_image, num_generators), search_length)

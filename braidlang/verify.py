@@ -134,21 +134,38 @@ def verify(presentation, *, max_cells: int | None = MAX_CELLS, method: str = "mo
         report.skip("abelianization is H_1", False, "the generators are not loops at the base")
         return report
 
-    # 2. relators are null-homotopic.  The generators are loops at the base
-    # (checked above), so a relator's product of them is one too: push the
-    # letters straight into the RAAG pile (is_null_homotopic's test), linear in
-    # the total length, without building and re-running a Motion per relator
-    # (that was a third of verify() on B_5(K_5))
-    # Free cancellation first, at the junctions of the generators' words only
-    # (each word is reduced already; the rest is copied at C speed): the
-    # generators are conjugates by tree paths from the base, so a third to two
-    # thirds of the letters cancel before the pile, whose push costs a
-    # neighbour scan (B_2 of a 300-edge graph: 4.95 -> 1.65 million pushes).
+    # 2. relators are null-homotopic, 3. abelianization = H_1
+    from .progress import progress
+    with progress("verify", total=P.num_relators) as bar:  # long on big groups: show it
+        bar.set_message("relators")
+        bad = _relators_not_null_homotopic(P, graph, motions, bar)
+        report.add("relators are null-homotopic", not bad,
+                   ("the relator is null-homotopic as a motion" if P.num_relators == 1 else
+                    f"all {P.num_relators} relators are null-homotopic as motions") if not bad
+                   else "; ".join(bad[:5]) + (" ..." if len(bad) > 5 else ""))
+        _check_homology(P, report, graph, motions, base_idx, max_cells, method, bar)
+    return report
+
+
+def _relators_not_null_homotopic(P, graph, motions, bar) -> list[str]:
+    """What is wrong with the relators: those whose product of generator
+    motions is not null-homotopic.
+
+    The generators are loops at the base (checked before), so a relator's
+    product of them is one too: its letters go straight into the RAAG pile
+    (is_null_homotopic's test), linear in the total length, without building
+    and re-running a Motion per relator (that was a third of verify() on
+    B_5(K_5)).  Free cancellation first, at the junctions of the generators'
+    words only (each word is reduced already; the rest is copied at C speed):
+    the generators are conjugates by tree paths from the base, so a third to
+    two thirds of the letters cancel before the pile, whose push costs a
+    neighbour scan (B_2 of a 300-edge graph: 4.95 -> 1.65 million pushes)."""
     from .homotopy import Pile
     words = [list(m.word) for m in motions]
     inverses: dict[int, list[int]] = {}
     bad = []
     for r_i, r in enumerate(P.relators):
+        bar.advance()
         reduced: list[int] = []
         for x in _letters(r):
             i = abs(x) - 1
@@ -167,23 +184,26 @@ def verify(presentation, *, max_cells: int | None = MAX_CELLS, method: str = "mo
             continue
         if not Pile(graph).extend(reduced).is_empty():
             bad.append(f"relator {r_i + 1} ({r}) is not null-homotopic")
-    report.add("relators are null-homotopic", not bad,
-               ("the relator is null-homotopic as a motion" if P.num_relators == 1 else
-                f"all {P.num_relators} relators are null-homotopic as motions") if not bad
-               else "; ".join(bad[:5]) + (" ..." if len(bad) > 5 else ""))
+    return bad
 
-    # 3. abelianization = H_1 through the motions
+
+def _check_homology(P, report: VerificationReport, graph, motions, base_idx, max_cells, method,
+                    bar) -> None:
+    """Check 3: the abelianization is H_1 of the base component, through the motions."""
     from .configuration_space import ConfigurationSpace
     space = ConfigurationSpace(graph, P.robots or len(base_idx), P.ordered)
     if max_cells is not None:
         size = space.num_cells()
         if size > max_cells:
             report.skip("abelianization is H_1", True, f"complex too large ({size} cells > {max_cells})")
-            return report
-    H = _homology(space, base_idx, method)
+            return
+    bar.total = None  # the number of critical squares is known once they are found
+    bar.update(0, message="H_1 from the Morse complex" if method == "morse" else "H_1")
+    H = _homology(space, base_idx, method, bar)
     inv_p = P.abelian_invariants()
     same = inv_p == H.invariants
-    gen_ok = H.generated_by(motions)
+    bar.update(0, total=len(motions), message="the generators' classes")
+    gen_ok = H.generated_by(motions, bar)
     if method == "morse":
         c0, c1, c2 = H.num_critical
         source = (f"the Morse complex ({counted(c0, 'critical configuration')}, "
@@ -196,7 +216,6 @@ def verify(presentation, *, max_cells: int | None = MAX_CELLS, method: str = "mo
               + ("; the generators' classes generate H_1" if gen_ok
                  else "; the generators' classes do NOT generate H_1"))
     report.add("abelianization is H_1", same and gen_ok, detail)
-    return report
 
 
 class _ChainH1:
@@ -220,11 +239,15 @@ class _ChainH1:
         from .homology import chain_vector
         return chain_vector(signed_cells, self.column)
 
-    def generated_by(self, loops) -> bool:
+    def generated_by(self, loops, bar=None) -> bool:
         from .abelian import smith_invariants
         if self.ncols == 0:
             return True
-        gens = [self._vector(self.skeleton.cells_of(0, m.word)) for m in loops]
+        gens = []
+        for m in loops:
+            if bar is not None:
+                bar.advance()
+            gens.append(self._vector(self.skeleton.cells_of(0, m.word)))
         inv, free = smith_invariants(self.rows + [g for g in gens if g], self.ncols)
         return not inv and free == 0
 
@@ -236,7 +259,7 @@ _CACHE: dict = {}
 _CACHE_SIZE = 4
 
 
-def _homology(space, base_idx, method: str = "morse"):
+def _homology(space, base_idx, method: str = "morse", bar=None):
     # keyed by the base configuration itself (a presentation and its
     # simplification share it; finding its component would cost a search)
     key = (space.graph, space.n, space.ordered, tuple(base_idx), method)
@@ -246,7 +269,7 @@ def _homology(space, base_idx, method: str = "morse"):
             _CACHE.pop(next(iter(_CACHE)))
         if method == "morse":
             from .homology import MorseHomology
-            H = MorseHomology(space, base=base_idx)
+            H = MorseHomology(space, base=base_idx, bar=bar)
         else:
             H = _ChainH1(space, base_idx)
         _CACHE[key] = H

@@ -117,3 +117,31 @@ def test_broken_stream_stops_drawing():
     with progress("z", total=3, stream=Broken(), delay=0, rate=1e9) as p:
         p.advance(3)
     assert not p.active
+
+
+def test_simplified_and_verify_report_their_work(monkeypatch):
+    # the long steps of a user's session show bars: Tietze's eliminations and
+    # searches, verify's relators, critical squares and generators
+    import braidlang.progress as prog
+    from braidlang.families import complete_graph
+    from braidlang.groups import braid_group
+    bars = []
+
+    def recording(label, total=None, **kw):
+        bar = Progress(label, total, enabled=False)
+        bars.append(bar)
+        return bar
+
+    monkeypatch.setattr(prog, "progress", recording)
+    B = braid_group(complete_graph(4), 3, discrete=True)
+    bars.clear()
+    S = B.simplified()
+    (tz,) = [b for b in bars if b.label == "simplifying"]
+    assert tz.done >= B.num_generators - S.num_generators  # one unit per elimination at least
+    assert "generators" in tz.message and "relators" in tz.message
+    bars.clear()
+    assert B.verify().ok
+    (vb,) = [b for b in bars if b.label == "verify"]
+    # the last phase counts the generators' classes
+    assert vb.message == "the generators' classes" and vb.total == B.num_generators
+    assert vb.done == B.num_generators
