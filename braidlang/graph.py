@@ -504,6 +504,8 @@ class Graph:
     def is_sufficiently_subdivided(self, n: int) -> bool:
         """Whether ``UD(G, n)`` computes the topological ``B_n(G)`` (MATH.md 2):
         paths between vertices of degree != 2 have >= n-1 edges, cycles >= n+1."""
+        if isinstance(n, bool) or not isinstance(n, int) or n < 0:
+            raise GraphError(f"the number of robots must be an integer >= 0, not {n!r}")
         if n <= 1:
             return True
         chains = self._chains()

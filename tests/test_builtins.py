@@ -138,6 +138,9 @@ def test_runtime_and_error():
 
 @pytest.mark.parametrize("src, message", [
     ("Length(5);", "Length: expected a list, a string, a word or a motion, not an integer"),
+    ("Size(fail);", "Size: expected a list, a string, a word, a motion, a graph or a record, not fail"),
+    ("SmallestSubdivision(Triod(), -1);",
+     "SmallestSubdivision: the number of robots must be an integer >= 0, not -1"),
     ("Filtered([1], 5);", "Filtered: Filtered's second argument must be a function"),
     ("Filtered([1], x -> 5);", "Filtered: the function must return true or false, not an integer"),
     ("Add([1..3], 4);", "Add: Add's first argument is a range"),

@@ -84,3 +84,14 @@ def test_networkx_round_trip():
     assert isinstance(g, nx.MultiGraph) and g.number_of_edges() == 3
     H = Graph.from_networkx(nx.petersen_graph())
     assert H.num_edges == 15 and H.betti_number() == 6
+
+
+def test_subdivision_for_a_number_of_robots_checks_the_number():
+    from braidlang.families import triod
+    T = triod()
+    for bad in (-1, 2.5, True, "2"):
+        with pytest.raises(GraphError, match="the number of robots must be an integer >= 0"):
+            T.smallest_subdivision(bad)
+        with pytest.raises(GraphError, match="the number of robots must be an integer >= 0"):
+            T.is_sufficiently_subdivided(bad)
+    assert T.smallest_subdivision(0) is T and T.smallest_subdivision(3).num_edges == 6

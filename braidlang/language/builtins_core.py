@@ -215,7 +215,11 @@ def _size(interp, x):
         return len(x)
     if type(x).__name__ == "Graph":
         return len(x.vertices)
-    return _length(interp, x)
+    try:
+        return _length(interp, x)
+    except LanguageError:  # Length's message leaves out what only Size takes
+        raise LanguageError(f"expected a list, a string, a word, a motion, a graph or a record, "
+                            f"not {type_name(x)}") from None
 
 
 @builtin("List")
@@ -1254,14 +1258,19 @@ def _idfunc(interp, x):
 
 
 # ------------------------------------------------- more of GAP's everyday functions
+def _parity_is(n, rest: int, what: str) -> bool:
+    """n mod 2 = rest for an integer n; false for a rational that is not one."""
+    if isinstance(n, Fraction):
+        return False
+    return want_int(n, f"{what}'s argument") % 2 == rest
+
+
 @builtin("IsEvenInt")
 def _isevenint(interp, n):
     """IsEvenInt(n)
 
     true if n is an even integer (false for a rational that is not an integer)."""
-    if isinstance(n, Fraction):
-        return False
-    return want_int(n, "IsEvenInt's argument") % 2 == 0
+    return _parity_is(n, 0, "IsEvenInt")
 
 
 @builtin("IsOddInt")
@@ -1269,9 +1278,7 @@ def _isoddint(interp, n):
     """IsOddInt(n)
 
     true if n is an odd integer (false for a rational that is not an integer)."""
-    if isinstance(n, Fraction):
-        return False
-    return want_int(n, "IsOddInt's argument") % 2 == 1
+    return _parity_is(n, 1, "IsOddInt")
 
 
 @builtin("IsPosInt")
