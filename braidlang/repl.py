@@ -103,6 +103,53 @@ class InterruptWatch:
         return False
 
 
+class _PromptInterrupts:
+    """A Ctrl-C pressed just after Enter must stop the entry, not vanish.
+
+    While prompt-toolkit reads a line the terminal is raw and Ctrl-C is a key
+    (the prompt's own binding clears the line).  Between Enter and the start of
+    the evaluation prompt-toolkit puts the terminal back first, so a Ctrl-C
+    there is a SIGINT, and its own handler (``handle_sigint``) hands it to an
+    application that has already finished: the computation then started and
+    could not be interrupted by that key press.  Here prompt-toolkit does not
+    handle SIGINT; around the prompt this handler remembers one that comes
+    after Enter (``pending``), and the REPL reports the entry as interrupted
+    instead of running it.  Outside the prompt SIGINT raises KeyboardInterrupt
+    as usual.  Only in the main thread (signals cannot be handled elsewhere):
+    there prompt-toolkit keeps its own handling."""
+
+    def __init__(self) -> None:
+        import threading
+        self.main = threading.current_thread() is threading.main_thread()
+        self.prompt_handles_sigint = not self.main
+        self.pending = False
+        self._after_enter = False
+        self._old = None
+
+    def accepted(self) -> None:
+        self._after_enter = True
+
+    def _handler(self, signum, frame) -> None:
+        if self._after_enter:
+            self.pending = True
+        # before Enter the terminal is raw, so a SIGINT here came from outside
+        # (kill -INT): nothing to interrupt yet, the line stays
+
+    def __enter__(self):
+        self.pending = self._after_enter = False
+        if self.main:
+            import signal
+            self._old = signal.signal(signal.SIGINT, self._handler)
+        return self
+
+    def __exit__(self, *exc) -> bool:
+        if self.main and self._old is not None:
+            import signal
+            signal.signal(signal.SIGINT, self._old)
+            self._old = None
+        return False
+
+
 def is_quit(text: str) -> bool:
     """``quit;`` (or ``QUIT;``) leaves the REPL, the pipe mode and a transcript."""
     return text.strip() in QUIT_ENTRIES
@@ -352,11 +399,13 @@ def run_repl(session=None, *, input=None, output=None, out: OutputTracker | None
         out.flush()
 
     bindings = KeyBindings()
+    guard = _PromptInterrupts()
 
     @bindings.add("enter")
     def _enter(event):
         buf = event.current_buffer
         if is_entry_complete(session, buf.text):
+            guard.accepted()
             buf.validate_and_handle()
         else:
             buf.insert_text("\n")
@@ -385,18 +434,21 @@ def run_repl(session=None, *, input=None, output=None, out: OutputTracker | None
     )
     while True:
         try:
-            text = prompt.prompt()
+            with guard:
+                text = prompt.prompt(handle_sigint=guard.prompt_handles_sigint)
         except KeyboardInterrupt:  # Ctrl-C at the prompt: drop the line
             continue
         except EOFError:  # Ctrl-D
             break
-        if is_quit(text):
-            break
-        if not text.strip():
-            continue
         try:
+            if guard.pending:  # Ctrl-C right after Enter, before the entry began
+                raise KeyboardInterrupt
+            if is_quit(text):
+                break
+            if not text.strip():
+                continue
             evaluate(session, text, out)
-        except KeyboardInterrupt:  # Ctrl-C landing between evaluation and printing
+        except KeyboardInterrupt:  # Ctrl-C outside the evaluation proper (before or after it)
             _report(out, out, "interrupted")
         out.newline_if_needed()
         out.flush()

@@ -202,6 +202,46 @@ def test_repl_ctrl_d_leaves_and_ctrl_c_clears_line(tmp_path):
     assert status == 0 and out == "2\n"
 
 
+def test_ctrl_c_just_after_enter_interrupts_the_entry(tmp_path, monkeypatch):
+    # a SIGINT between Enter and the start of the evaluation (prompt-toolkit
+    # has given the terminal back) used to reach prompt-toolkit's handler of
+    # an application that had finished: lost, and the entry ran on.  Here it
+    # arrives right as Enter accepts the entry; the entry must not run.
+    import signal
+    from braidlang import repl
+
+    first = [True]
+    accepted = repl._PromptInterrupts.accepted
+
+    def accepted_then_sigint(self):
+        accepted(self)
+        if first[0]:
+            first[0] = False
+            os.kill(os.getpid(), signal.SIGINT)
+
+    monkeypatch.setattr(repl._PromptInterrupts, "accepted", accepted_then_sigint)
+    status, out = drive("x := 5;\rIsBound(x);\r1 + 1;\r\x04", tmp_path)
+    assert status == 0
+    assert out.splitlines() == ["interrupted", "false", "2"]
+
+
+def test_sigint_guard_acts_only_after_enter():
+    import signal
+    from braidlang.repl import _PromptInterrupts
+    g = _PromptInterrupts()
+    with g:
+        os.kill(os.getpid(), signal.SIGINT)  # before Enter: nothing to stop
+        assert not g.pending
+        g.accepted()
+        os.kill(os.getpid(), signal.SIGINT)
+        assert g.pending
+    with g:  # a new prompt starts clean
+        assert not g.pending
+    with pytest.raises(KeyboardInterrupt):  # outside the prompt: as usual
+        os.kill(os.getpid(), signal.SIGINT)
+        time.sleep(1)
+
+
 def test_repl_help_and_history_file(tmp_path):
     s = Session(out=OutputTracker(io.StringIO()))
     status, out = drive("?Length\rx := [1,\r2];;\r\x04", tmp_path)
