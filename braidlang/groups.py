@@ -34,6 +34,7 @@ from __future__ import annotations
 
 import functools
 import gc
+from numbers import Integral
 from typing import Iterable, Sequence
 
 from .engine import Engine, Product, SplitSub, default_order, engine_for
@@ -299,11 +300,12 @@ def _check_order(graph: Graph, order) -> list[int]:
     if isinstance(order, (str, bytes)) or not isinstance(order, Iterable):
         raise BraidGroupError(f"the order must be a list of the graph's edge indices, not {order!r}")
     order = list(order)
-    if any(isinstance(f, bool) or not isinstance(f, int) for f in order) or \
+    # numpy's integers are indices too; a bool or a float is not
+    if any(isinstance(f, bool) or not isinstance(f, Integral) for f in order) or \
             sorted(order) != list(range(graph.num_edges)):
         raise BraidGroupError(f"the order must list every edge of the graph exactly once "
                               f"(0..{graph.num_edges - 1}), not {order!r}")
-    return order
+    return [int(f) for f in order]
 
 
 def _prepare(graph: Graph, n: int, discrete: bool, order, space: str = "UD"):

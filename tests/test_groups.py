@@ -158,3 +158,5 @@ def test_empty_spaces_and_bad_orders_are_named_for_each_method():
             with pytest.raises(BraidGroupError, match="the order must"):
                 braid_group(K, 2, discrete=discrete, order=bad)
     assert braid_group(K, 2, discrete=True, order=(2, 1, 0)).abelian_invariants() == [0]
+    import numpy as np  # numpy's integers are edge indices too
+    assert braid_group(K, 2, discrete=True, order=np.arange(3)[::-1]).abelian_invariants() == [0]
