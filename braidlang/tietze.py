@@ -27,10 +27,21 @@ sympy's ``simplify_presentation`` is far slower at that size (bench/tietze.py).
 from __future__ import annotations
 
 import heapq
+from array import array
+from bisect import bisect_left, bisect_right
+from itertools import chain, compress
+from operator import itemgetter
 from typing import Iterable, Sequence
 
 from .english import counted
 from .words import Word, cyclic_reduce
+
+try:  # Counter's counting loop in C, without Counter's own overhead (a fifth of _counts)
+    from collections import _count_elements
+except ImportError:  # pragma: no cover - other Pythons
+    def _count_elements(mapping, iterable):
+        for x in iterable:
+            mapping[x] = mapping.get(x, 0) + 1
 
 
 def _inverse(w: Sequence[int]) -> list[int]:
@@ -70,69 +81,247 @@ _MID = 0x80000  # letters as code points around this (generators up to ~500 000)
 
 
 def _counts(w: Sequence[int]) -> dict[int, int]:
-    """Occurrences of each generator (0-based) in a word."""
+    """Occurrences of each generator (0-based) in a word.  Counting
+    ``map(abs, w)`` with Counter's helper runs in C; a loop per letter was a
+    fifth of the time.
+
+    >>> sorted(_counts([1, -1, 2, 1]).items())
+    [(0, 3), (1, 1)]
+    """
     d: dict[int, int] = {}
-    for x in w:
-        g = x - 1 if x > 0 else -x - 1
-        d[g] = d.get(g, 0) + 1
-    return d
+    _count_elements(d, map(abs, w))
+    return {a - 1: c for a, c in d.items()}
 
 
-_K = 6  # windows this long or longer are indexed by their first _K letters
+def _join(pieces: Iterable[Sequence[int]]) -> list[int]:
+    """Free and cyclic reduction of the product of freely reduced pieces.
+
+    Cancellation can only start where two pieces meet, so each piece is
+    appended in one ``extend`` after cancelling against the end of what is
+    built; a loop per letter (``cyclic_reduce``) was a tenth of the time.
+
+    >>> _join([[1, 2], [-2, -1, 3], [4, -3]])
+    [4]
+    >>> _join([[2, 1], [3, -2]])
+    [1, 3]
+    """
+    out: list[int] = []
+    for p in pieces:
+        k, n = 0, len(p)
+        while k < n and out and out[-1] == -p[k]:
+            out.pop()
+            k += 1
+        if k == 0:
+            out.extend(p)
+        elif k < n:
+            out.extend(p[k:])
+    i, j = 0, len(out) - 1
+    if i < j and out[i] == -out[j]:
+        while i < j and out[i] == -out[j]:
+            i += 1
+            j -= 1
+        return out[i:j + 1]
+    return out
+
+
+def _splice(repl: list[int], rest: list[int]) -> tuple[list[int], int]:
+    """``_join((repl, rest))`` for freely reduced repl and rest, and the
+    position in it where what is left of rest begins (rest goes on to the end).
+
+    >>> _splice([1, 2], [-2, 3, -1])
+    ([3], 0)
+    >>> _splice([1, 2], [3, 4])
+    ([1, 2, 3, 4], 2)
+    """
+    out = list(repl)
+    k, n = 0, len(rest)
+    while k < n and out and out[-1] == -rest[k]:
+        out.pop()
+        k += 1
+    a = len(out)
+    out.extend(rest[k:])
+    i, j = 0, len(out) - 1
+    if i < j and out[i] == -out[j]:
+        while i < j and out[i] == -out[j]:
+            i += 1
+            j -= 1
+        out = out[i:j + 1]
+        a = max(0, a - i)
+    return out, a
+
+
+def _substituted(w: list[int], c: int, pos: int, img: list[int], img_inv: list[int]) -> list[list[int]]:
+    """The pieces of w with each of the c letters +-pos replaced by img (pos)
+    or img_inv (-pos), for :func:`_join`.  The letters are found with
+    ``list.index`` (a scan in C), remembering the next of each sign.
+
+    >>> _substituted([1, 2, -1, 3], 2, 1, [4], [-4])
+    [[], [4], [2], [-4], [3]]
+    """
+    out: list[list[int]] = []
+    n = len(w)
+    start = 0
+    neg = -pos
+    ip = w.index(pos) if pos in w else n
+    ineg = w.index(neg) if neg in w else n
+    for _ in range(c):
+        if ip < ineg:
+            i, piece = ip, img
+            try:
+                ip = w.index(pos, i + 1)
+            except ValueError:
+                ip = n
+        else:
+            i, piece = ineg, img_inv
+            try:
+                ineg = w.index(neg, i + 1)
+            except ValueError:
+                ineg = n
+        out.append(w[start:i])
+        out.append(piece)
+        start = i + 1
+    out.append(w[start:])
+    return out
+
+
+# windows this long or longer are searched by position first, then length
+# (they once were indexed by their first _K letters; the order is kept)
+_K = 6
+_P = 3  # the first _P letters of windows filter the positions of targets
+
+
+def _bytes(w: Sequence[int]) -> bytes:
+    """w as 4 bytes a letter: slices of it are windows that hash and compare
+    in C (slicing a list into a tuple per position was most of the search)."""
+    return array("i", w).tobytes()
+
+
+def _slices(bb: bytes, n: int, m: int):
+    """The windows of m letters at the first n positions of bb (4 bytes a
+    letter), sliced in C."""
+    return map(bb.__getitem__, map(slice, range(0, 4 * n, 4), range(4 * m, 4 * (n + m), 4)))
+
+
+def _windows(w: list[int]) -> tuple[int, list[tuple[list[int], bytes, list[bytes]]]]:
+    """m = L // 2 + 1 for w of length L, and for w and w^-1: the doubled word,
+    its :func:`_bytes`, and its L windows of length m (as bytes, sliced in C
+    by ``map``)."""
+    L = len(w)
+    m = L // 2 + 1
+    ways = []
+    for v in (w, _inverse(w)):
+        vv = v + v
+        bb = _bytes(vv)
+        ways.append((vv, bb, list(_slices(bb, L, m))))
+    return m, ways
 
 
 class _Windows:
     """Windows of length m = L // 2 + 1 of relators of length L (cyclic, both
-    ways round): those with m < _K in one table per m, the others under their
-    first _K letters."""
+    ways round), one table per m, keyed by :func:`_bytes` of the letters;
+    a window in several relators is found in the first (even once that
+    relator is gone).
 
-    def __init__(self) -> None:
-        self.short: dict[int, dict[tuple[int, ...], tuple[int, list[int], int]]] = {}
-        self.long: dict[tuple[int, ...], list[tuple[int, int, list[int], int]]] = {}
-        self.seen: set[tuple[int, ...]] = set()
+    The tables are built in C (``dict`` of ``zip``): a loop per window in
+    Python was most of a search round on 19 000 relators.  A table maps a
+    window to its index in the list of all windows of that m; ``starts`` and
+    ``owners`` (relator id, doubled word) tell whose it is (no tuple per
+    window).  Two filters save lookups: ``pre`` holds the first _P letters of
+    every window with m >= _P, ``pre_long`` the first _K letters of those
+    with m >= _K; a position of a target whose next letters are not there
+    starts none of them.  (Probing every table at every position, even in C,
+    was slower.)"""
+
+    def __init__(self, pieces: Iterable[tuple[int, int, list[tuple[list[int], bytes, list[bytes]]]]]) -> None:
+        """``pieces``: (relator id, m, [(doubled word, its bytes, its
+        windows) for each way round]) from :func:`_windows`, in order."""
+        self.short: list[tuple[int, dict[bytes, int], list[int], list[tuple[int, list[int]]]]] = []  # m < _K
+        self.long: list[tuple[int, dict[bytes, int], list[int], list[tuple[int, list[int]]]]] = []  # m >= _K
+        self.pre: set[bytes] = set()
+        self.pre_long: set[bytes] = set()
+        windows: dict[int, tuple[list[bytes], list[int], list[tuple[int, list[int]]]]] = {}
+        for rid, m, ways in pieces:
+            got = windows.get(m)
+            if got is None:
+                got = windows[m] = ([], [], [])
+            ks, starts, owners = got
+            for vv, bb, wins in ways:
+                starts.append(len(ks))
+                owners.append((rid, vv))
+                ks.extend(wins)
+        first_p, first_k = itemgetter(slice(0, 4 * _P)), itemgetter(slice(0, 4 * _K))
+        for m in sorted(windows):
+            ks, starts, owners = windows[m]
+            # dict() keeps the last value given for a key: reversed, the first
+            table = dict(zip(reversed(ks), range(len(ks), 0, -1)))  # 1 + index: never false
+            (self.short if m < _K else self.long).append((m, table, starts, owners))
+            if m >= _P:
+                self.pre.update(map(first_p, table))
+            if m >= _K:
+                self.pre_long.update(map(first_k, table))
 
     def __bool__(self) -> bool:
         return bool(self.short or self.long)
 
-    def add(self, rid: int, w: list[int]) -> None:
-        L = len(w)
-        m = L // 2 + 1
-        for v in (w, _inverse(w)):
-            vv = v + v
-            if m < _K:
-                D = self.short.setdefault(m, {})
-                for i in range(L):
-                    D.setdefault(tuple(vv[i:i + m]), (rid, vv, i))
-            else:
-                seen, long = self.seen, self.long
-                for i in range(L):
-                    u = tuple(vv[i:i + m])
-                    if u not in seen:
-                        seen.add(u)
-                        long.setdefault(u[:_K], []).append((m, rid, vv, i))
-
-    def find(self, sid: int, w: list[int], rels) -> tuple[int, int, int, list[int], int] | None:
+    def find(self, sid: int, w: list[int], rels, known: tuple[int, int] = (0, 0)
+             ) -> tuple[int, int, int, list[int], int, int] | None:
         """The first window of another live relator occurring in w (cyclically):
-        (position in w, m, relator id, its doubled word, position there)."""
+        (position in w, m, relator id, its doubled word, position there, the
+        number of short tables before its own).  "First": for m < _K by m,
+        then position in w; after them, for the longer windows, by position
+        in w, then m.
+
+        ``known`` = (a, t): the first t short tables are known to have no
+        window in w[a:] (a word found in a replacement: its end is what is
+        left of the last word, whose find went past those tables), so they
+        are looked up only at positions before a or whose window leaves it."""
         L = len(w)
-        ww = w + w
-        for m, D in self.short.items():
+        b = _bytes(w)
+        ww = b + b
+        starts4 = range(0, 4 * L, 4)
+        cand = None  # positions (times 4) passing the filter ``pre``
+        a, t_known = known
+        for t, (m, D, owner_starts, owners) in enumerate(self.short):
             if m > L:
-                continue
-            for i in range(L):
-                hit = D.get(tuple(ww[i:i + m]))
-                if hit is not None and hit[0] != sid and hit[0] in rels:
-                    return i, m, hit[0], hit[1], hit[2]
+                return None
+            e = 4 * m
+            if m < _P:
+                where = starts4
+                if t < t_known:
+                    where = chain(range(0, 4 * a, 4), range(4 * max(a, L - m + 1), 4 * L, 4))
+            else:
+                if cand is None:
+                    cand = list(compress(starts4, map(self.pre.__contains__, _slices(ww, L, _P))))
+                where = cand
+                if t < t_known:
+                    lo, hi = bisect_left(cand, 4 * a), bisect_right(cand, 4 * (L - m))
+                    if lo < hi:
+                        where = cand[:lo] + cand[hi:]
+            for i in where:
+                x = D.get(ww[i:i + e])
+                if x is not None:
+                    x -= 1
+                    k = bisect_right(owner_starts, x) - 1
+                    rid, vv = owners[k]
+                    if rid != sid and rid in rels:
+                        return i // 4, m, rid, vv, x - owner_starts[k], t
         if L < _K or not self.long:
             return None
-        long = self.long
-        for i in range(L):
-            cands = long.get(tuple(ww[i:i + _K]))
-            if cands is None:
+        if cand is None:
+            cand = list(compress(starts4, map(self.pre.__contains__, _slices(ww, L, _P))))
+        pre_long, p = self.pre_long, 4 * _K
+        long = [(m, 4 * m, D, owner_starts, owners) for m, D, owner_starts, owners in self.long if m <= L]
+        for i in cand:
+            if ww[i:i + p] not in pre_long:
                 continue
-            for m, rid, vv, j in cands:
-                if m <= L and rid != sid and ww[i:i + m] == vv[j:j + m] and rid in rels:
-                    return i, m, rid, vv, j
+            for m, e, D, owner_starts, owners in long:
+                x = D.get(ww[i:i + e])
+                if x is not None:
+                    x -= 1
+                    k = bisect_right(owner_starts, x) - 1
+                    rid, vv = owners[k]
+                    if rid != sid and rid in rels:
+                        return i // 4, m, rid, vv, x - owner_starts[k], len(self.short)
         return None
 
 
@@ -142,7 +331,8 @@ class _Tietze:
         self.rels: dict[int, list[int]] = {}
         self.key_of: dict[int, tuple[int, ...]] = {}  # relator id -> fingerprint
         self.by_key: dict[tuple[int, ...], list[int]] = {}  # fingerprint -> relator ids
-        self.occ: list[dict[int, int]] = [dict() for _ in range(n)]
+        self.counts: dict[int, dict[int, int]] = {}  # relator id -> its _counts
+        self.occ: list[dict[int, int]] = [dict() for _ in range(n)]  # g -> {relator id: count}
         self.tot = [0] * n
         self.alive = [True] * n
         self.protected = [False] * n
@@ -160,6 +350,7 @@ class _Tietze:
         self.touched: dict[int, int] = {}  # generator -> occurrence count before this operation
         self.best = float("inf")  # smallest total length seen: the growth budget's base
         self.searched_upto = 0  # relators with smaller ids were scanned by the last search round
+        self.window_cache: dict = {}  # relator id -> its _windows, from the last search round
         self.bar = None  # a progress bar (braidlang.progress), advanced per unit of work
         for r in relators:
             w = [int(x) for x in r]
@@ -170,8 +361,9 @@ class _Tietze:
         self.touched = {}
 
     # --------------------------------------------------------- bookkeeping
-    def add(self, letters: Sequence[int]) -> int | None:
-        w = cyclic_reduce(letters)
+    def novel(self, w: list[int]) -> tuple[int, ...] | None:
+        """The fingerprint of w (cyclically reduced) if it is a new relator:
+        not trivial, nor a duplicate of a live one; else None."""
         if not w:
             return None
         key = _fingerprint(w)
@@ -181,27 +373,42 @@ class _Tietze:
             for r in same:
                 if _same_cycle(rels[r], w):
                     return None
+        return key
+
+    def add(self, letters: Sequence[int], reduced: bool = False) -> int | None:
+        """Add a relator unless it is trivial or a duplicate; its id or None.
+        ``reduced``: the letters are a list already freely and cyclically
+        reduced (by :func:`_join`), kept as they are."""
+        w = letters if reduced else cyclic_reduce(letters)
+        key = self.novel(w)
+        if key is None:
+            return None
         rid = self.next_id
         self.next_id += 1
+        self.register(rid, w, key)
+        return rid
+
+    def register(self, rid: int, w: list[int], key: tuple[int, ...]) -> None:
+        """Enter w, found new by :meth:`novel`, as relator ``rid``: occurrence
+        lists, counts, and the heap of candidate eliminations."""
         self.rels[rid] = w
         self.key_of[rid] = key
+        same = self.by_key.get(key)
         if same is None:
             self.by_key[key] = [rid]
         else:
             same.append(rid)
-        self.total += len(w)
-        counts = _counts(w)
-        touched = self.touched
-        for g, c in counts.items():
-            if g not in touched:
-                touched[g] = self.tot[g]
-            self.occ[g][rid] = c
-            self.tot[g] += c
         L = len(w)
+        self.total += L
+        counts = self.counts[rid] = _counts(w)
+        touched, tot, occ, protected, heap = self.touched, self.tot, self.occ, self.protected, self.heap
         for g, c in counts.items():
-            if c == 1 and not self.protected[g]:
-                heapq.heappush(self.heap, (self.growth(g, L), L, -g, rid))
-        return rid
+            t = tot[g]
+            touched.setdefault(g, t)
+            occ[g][rid] = c
+            t = tot[g] = t + c
+            if c == 1 and not protected[g]:
+                heapq.heappush(heap, ((L - 2) * (t - 1) - L, L, -g, rid))  # self.growth(g, L)
 
     def remove(self, rid: int) -> list[int]:
         w = self.rels.pop(rid)
@@ -212,12 +419,12 @@ class _Tietze:
         else:
             same.remove(rid)
         self.total -= len(w)
-        touched = self.touched
-        for g, c in _counts(w).items():
-            if g not in touched:
-                touched[g] = self.tot[g]
-            del self.occ[g][rid]
-            self.tot[g] -= c
+        touched, tot, occ = self.touched, self.tot, self.occ
+        for g, c in self.counts.pop(rid).items():
+            t = tot[g]
+            touched.setdefault(g, t)
+            del occ[g][rid]
+            tot[g] = t - c
         return w
 
     def refresh(self) -> None:
@@ -245,7 +452,8 @@ class _Tietze:
     # -------------------------------------------------------- elimination
     def eliminate(self, g: int, rid: int) -> None:
         w = self.rels[rid]
-        p = next(i for i, x in enumerate(w) if abs(x) == g + 1)
+        pos, neg = g + 1, -(g + 1)
+        p = w.index(pos) if pos in w else w.index(neg)
         rest = w[p + 1:] + w[:p]
         img = _inverse(rest) if w[p] > 0 else rest  # g^e * rest = 1
         self.remove(rid)
@@ -257,18 +465,11 @@ class _Tietze:
         self.image_size += rg * (len(img) - 1)
         self.order.append(g)
         img_inv = _inverse(img)
-        pos, neg = g + 1, -(g + 1)
-        for s in list(self.occ[g]):
+        occ = self.occ[g]
+        for s in list(occ):
+            c = occ[s]
             old = self.remove(s)
-            new: list[int] = []
-            for y in old:
-                if y == pos:
-                    new.extend(img)
-                elif y == neg:
-                    new.extend(img_inv)
-                else:
-                    new.append(y)
-            self.add(new)
+            self.add(_join(_substituted(old, c, pos, img, img_inv)), reduced=True)
 
     def image_growth(self, g: int, L: int) -> int:
         return self.ref[g] * (L - 2)
@@ -279,6 +480,7 @@ class _Tietze:
         best = self.best = min(self.best, self.total)
         deferred = []
         heap = self.heap
+        settled = False  # whether the rest of the heap was checked for eliminations after a deferral
         while heap:
             key, L0, mg, rid = heapq.heappop(heap)
             g = -mg  # ties: eliminate the later generator, keep the earlier
@@ -300,11 +502,45 @@ class _Tietze:
                 self.refresh()
                 changed = True
                 best = self.best = min(best, self.total)
+                settled = False
             else:
                 deferred.append((cur, L, mg, rid))
-        for item in deferred:
-            heapq.heappush(heap, item)
+                if not settled:
+                    settled = True
+                    rest = self.settle(expand_limit * best, max_image)
+                    if rest is not None:
+                        deferred += rest
+                        heap.clear()
+        heapq.heapify(deferred)  # the same entries as pushing them one by one
+        self.heap = deferred
         return changed
+
+    def settle(self, budget: float, max_image: int) -> list[tuple[int, int, int, int]] | None:
+        """What popping the rest of the heap would leave, if no elimination
+        is allowed now: None if one is.
+
+        Until an elimination nothing changes, so each entry's fate is fixed:
+        gone (its generator or relator is), dropped (the image budget), or
+        deferred with its current cost (also one whose cost went up: it would
+        be queued again and deferred).  Computing that in one pass is the same
+        as popping every entry, which was most of each round after the first
+        (a round ends by popping the whole heap, mostly costs that stay too
+        high, and entries of relators gone since)."""
+        alive, occ, rels, tot = self.alive, self.occ, self.rels, self.tot
+        total, ref, image_size = self.total, self.ref, self.image_size
+        out = []
+        for key, L0, mg, rid in self.heap:
+            g = -mg
+            if not alive[g] or occ[g].get(rid) != 1:
+                continue
+            L = len(rels[rid])
+            cur = (L - 2) * (tot[g] - 1) - L  # self.growth(g, L)
+            if image_size + ref[g] * (L - 2) > max_image:  # self.image_growth(g, L)
+                continue  # dropped (after being queued again if its cost went up)
+            if cur <= 0 or total + cur <= budget:
+                return None  # an elimination: pop as usual
+            out.append((cur, L, mg, rid))
+        return out
 
     # ----------------------------------------------------- substring search
     def search_round(self, max_len: int = 15) -> bool:
@@ -312,10 +548,9 @@ class _Tietze:
         ``max_len``; True if the total length went down.
 
         Windows (length m = L // 2 + 1 of a relator of length L, cyclically,
-        both ways round) of length at least ``_K`` are indexed by their first
-        ``_K`` letters, so a target relator costs about one lookup per position
-        whatever the pattern lengths (one table per m made patterns up to
-        length 60 cost 4x more).
+        both ways round) are looked up in :class:`_Windows`; of length at
+        least ``_K`` only at positions whose first ``_K`` letters start one,
+        so patterns up to length 60 cost little more than up to 15.
 
         Incremental: a relator already scanned in an earlier round is scanned
         again only against the windows of relators that are new since then
@@ -323,14 +558,17 @@ class _Tietze:
         few hundred, and a full rescan per round was most of the time)."""
         before = self.total
         since = self.searched_upto
-        every = _Windows()
-        fresh = _Windows()
+        pieces = []
+        cache = self.window_cache
         for rid, w in sorted(self.rels.items(), key=lambda kv: len(kv[1])):
             if len(w) > max_len:
                 break
-            every.add(rid, w)
-            if rid >= since:
-                fresh.add(rid, w)
+            piece = cache.get(rid)
+            pieces.append(piece if piece is not None else (rid, *_windows(w)))
+        # a relator's windows are the same in every round while it lives
+        self.window_cache = {piece[0]: piece for piece in pieces}
+        every = _Windows(pieces)
+        fresh = _Windows([piece for piece in pieces if piece[0] >= since])
         self.searched_upto = self.next_id
         if not every:
             return False
@@ -344,19 +582,35 @@ class _Tietze:
             tables = every if s >= since else fresh
             if not tables:
                 continue
-            cur_id = s
-            while cur_id is not None and cur_id in rels:
-                w = rels[cur_id]
-                hit = tables.find(cur_id, w, rels)
+            # The chain of replacements in s is followed on the word alone:
+            # only its last word is registered (occurrences, counts, heap),
+            # each one between is only checked to be new and given its id,
+            # as if it were added and removed (most chains are several steps).
+            w, sid, key, known = rels[s], s, None, (0, 0)
+            while True:
+                hit = tables.find(sid, w, rels, known)
                 if hit is None:
+                    if key is not None:
+                        self.register(sid, w, key)
                     break
-                i, m, rid, vv, j = hit
+                i, m, rid, vv, j, t = hit
                 L = len(vv) // 2
                 repl = _inverse(vv[j + m:j + L])  # u * rest = 1 in the group, so u = rest^-1
-                rot = w[i:] + w[:i]
-                self.remove(cur_id)
-                cur_id = self.add(repl + rot[m:])
-                # the result is scanned against every window, as a new relator
+                if key is None:
+                    self.remove(s)
+                n = len(w)
+                rest = w[i + m:] + w[:i] if i + m <= n else w[i + m - n:i]
+                w, a = _splice(repl, rest)
+                key = self.novel(w)
+                if key is None:  # trivial or a duplicate: gone
+                    break
+                sid = self.next_id
+                self.next_id += 1
+                # the result is scanned against every window, as a new relator;
+                # the part of it left from the last word (from a on) is known
+                # to have none of the first t short tables' windows if that
+                # word was scanned against every window too
+                known = (a, t) if tables is every else (0, 0)
                 tables = every
         # one refresh per round: each touched generator's occurrences are
         # scanned once, not once per replacement
