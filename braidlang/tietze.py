@@ -115,13 +115,21 @@ def _join(pieces: Iterable[Sequence[int]]) -> list[int]:
             out.extend(p)
         elif k < n:
             out.extend(p[k:])
-    i, j = 0, len(out) - 1
-    if i < j and out[i] == -out[j]:
-        while i < j and out[i] == -out[j]:
-            i += 1
-            j -= 1
-        return out[i:j + 1]
-    return out
+    i = _cyclic_cut(out)
+    return out[i:len(out) - i] if i else out
+
+
+def _cyclic_cut(w: Sequence[int]) -> int:
+    """How many letters cancel at each end of a freely reduced w read cyclically.
+
+    >>> _cyclic_cut([1, 2, 3, -2, -1]), _cyclic_cut([1, 2])
+    (2, 0)
+    """
+    i, j = 0, len(w) - 1
+    while i < j and w[i] == -w[j]:
+        i += 1
+        j -= 1
+    return i
 
 
 def _splice(repl: list[int], rest: list[int]) -> tuple[list[int], int]:
@@ -140,12 +148,9 @@ def _splice(repl: list[int], rest: list[int]) -> tuple[list[int], int]:
         k += 1
     a = len(out)
     out.extend(rest[k:])
-    i, j = 0, len(out) - 1
-    if i < j and out[i] == -out[j]:
-        while i < j and out[i] == -out[j]:
-            i += 1
-            j -= 1
-        out = out[i:j + 1]
+    i = _cyclic_cut(out)
+    if i:
+        out = out[i:len(out) - i]
         a = max(0, a - i)
     return out, a
 
