@@ -66,7 +66,7 @@ from collections import deque
 from typing import Iterable, Sequence
 
 from .graph import Graph
-from .words import free_reduce
+from .words import free_reduce, join_reduced
 
 Word = tuple[int, ...]  # letters +-(i+1) for generator i
 Config = tuple[int, ...]  # sorted ambient vertex indices
@@ -85,21 +85,13 @@ def reduce_word(letters: Iterable[int]) -> Word:
 
 
 def join(*words: Sequence[int]) -> Word:
-    """The free reduction of a product of freely reduced words: letters cancel
-    only at the junctions, so the words are copied whole (a letter-by-letter
-    reduction of every product was a sixth of an incremental update).
+    """The free reduction of a product of freely reduced words, as a tuple
+    (:func:`braidlang.words.join_reduced`).
 
     >>> join((1, 2, 3), (-3, -2, 4), (-4,))
     (1,)
     """
-    out: list[int] = []
-    for w in words:
-        i, n = 0, len(w)
-        while i < n and out and out[-1] == -w[i]:
-            out.pop()
-            i += 1
-        out.extend(w[i:] if i else w)
-    return tuple(out)
+    return tuple(join_reduced(words))
 
 
 def inverse_word(w: Sequence[int]) -> Word:

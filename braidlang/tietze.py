@@ -34,7 +34,7 @@ from operator import itemgetter
 from typing import Iterable, Sequence
 
 from .english import counted
-from .words import Word, cyclic_reduce
+from .words import Word, cyclic_reduce, join_reduced
 
 try:  # Counter's counting loop in C, without Counter's own overhead (a fifth of _counts)
     from collections import _count_elements
@@ -94,27 +94,16 @@ def _counts(w: Sequence[int]) -> dict[int, int]:
 
 
 def _join(pieces: Iterable[Sequence[int]]) -> list[int]:
-    """Free and cyclic reduction of the product of freely reduced pieces.
-
-    Cancellation can only start where two pieces meet, so each piece is
-    appended in one ``extend`` after cancelling against the end of what is
-    built; a loop per letter (``cyclic_reduce``) was a tenth of the time.
+    """Free and cyclic reduction of the product of freely reduced pieces:
+    cancellation only at the junctions (:func:`join_reduced`), then at the
+    two ends; a loop per letter (``cyclic_reduce``) was a tenth of the time.
 
     >>> _join([[1, 2], [-2, -1, 3], [4, -3]])
     [4]
     >>> _join([[2, 1], [3, -2]])
     [1, 3]
     """
-    out: list[int] = []
-    for p in pieces:
-        k, n = 0, len(p)
-        while k < n and out and out[-1] == -p[k]:
-            out.pop()
-            k += 1
-        if k == 0:
-            out.extend(p)
-        elif k < n:
-            out.extend(p[k:])
+    out = join_reduced(pieces)
     i = _cyclic_cut(out)
     return out[i:len(out) - i] if i else out
 
@@ -305,11 +294,9 @@ class _Windows:
             for i in where:
                 x = D.get(ww[i:i + e])
                 if x is not None:
-                    x -= 1
-                    k = bisect_right(owner_starts, x) - 1
-                    rid, vv = owners[k]
-                    if rid != sid and rid in rels:
-                        return i // 4, m, rid, vv, x - owner_starts[k], t
+                    hit = _owner(x, owner_starts, owners, sid, rels)
+                    if hit is not None:
+                        return (i // 4, m) + hit + (t,)
         if L < _K or not self.long:
             return None
         if cand is None:
@@ -322,12 +309,22 @@ class _Windows:
             for m, e, D, owner_starts, owners in long:
                 x = D.get(ww[i:i + e])
                 if x is not None:
-                    x -= 1
-                    k = bisect_right(owner_starts, x) - 1
-                    rid, vv = owners[k]
-                    if rid != sid and rid in rels:
-                        return i // 4, m, rid, vv, x - owner_starts[k], len(self.short)
+                    hit = _owner(x, owner_starts, owners, sid, rels)
+                    if hit is not None:
+                        return (i // 4, m) + hit + (len(self.short),)
         return None
+
+
+def _owner(x: int, owner_starts: list[int], owners, sid: int, rels):
+    """The relator of table entry x (1 + its index among the windows of one
+    length): (relator id, its doubled word, the window's position there), or
+    None when that relator is the target itself or gone."""
+    x -= 1
+    k = bisect_right(owner_starts, x) - 1
+    rid, vv = owners[k]
+    if rid != sid and rid in rels:
+        return rid, vv, x - owner_starts[k]
+    return None
 
 
 class _Tietze:

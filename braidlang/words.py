@@ -41,6 +41,28 @@ def free_reduce(letters: Iterable[int]) -> list[int]:
     return out
 
 
+def join_reduced(words: Iterable[Sequence[int]]) -> list[int]:
+    """The free reduction of a product of freely reduced words: letters cancel
+    only at the junctions, so each word is copied whole after cancelling
+    against the end of what is built (a letter-by-letter reduction of every
+    product was a sixth of an incremental update in the engine).
+
+    >>> join_reduced([(1, 2, 3), (-3, -2, 4), (-4,)])
+    [1]
+    """
+    out: list[int] = []
+    for w in words:
+        i, n = 0, len(w)
+        while i < n and out and out[-1] == -w[i]:
+            out.pop()
+            i += 1
+        if i == 0:
+            out.extend(w)
+        elif i < n:
+            out.extend(w[i:])
+    return out
+
+
 def cyclic_reduce(letters: Sequence[int]) -> list[int]:
     """Freely and cyclically reduce: strip ``x ... x^-1`` from the two ends.
 
