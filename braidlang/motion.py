@@ -20,6 +20,7 @@ ordered ones list robot 1, robot 2, ...
 from __future__ import annotations
 
 import json
+from numbers import Integral
 from typing import Iterable, Iterator, Sequence
 
 from .english import configuration
@@ -542,15 +543,9 @@ def _edge_spec(spec) -> tuple[int, int]:
 
 
 def _is_index(x) -> bool:
-    """An integer (Python's or numpy's), not a bool, a float or a string."""
-    import operator
-    if isinstance(x, bool):
-        return False
-    try:
-        operator.index(x)
-        return True
-    except TypeError:
-        return False
+    """An integer (Python's or numpy's), not a bool, a float or a string (the
+    test families.py, groups.py and homotopy.py make of their integers)."""
+    return isinstance(x, Integral) and not isinstance(x, bool)
 
 
 def _names(graph: Graph, cfg: Iterable[int]) -> str:
