@@ -207,6 +207,21 @@ def incremental(big: bool = False, reps: int = 3, hanging: bool = False) -> None
         engine.Engine._new = new
 
 
+def incremental_vs_scratch(G: Graph, G2: Graph, n: int, reps: int) -> tuple[float, float]:
+    """The best of ``reps`` CPU times of braid_group(G2, n) right after
+    braid_group(G, n) (the memo extended) and after clear_cache()."""
+    tinc = tnew = float("inf")
+    for _ in range(reps):
+        engine.clear_cache()
+        braid_group(G, n, discrete=True)
+        _, t = clock(braid_group, G2, n, discrete=True)
+        tinc = min(tinc, t)
+        engine.clear_cache()
+        _, t = clock(braid_group, G2, n, discrete=True)
+        tnew = min(tnew, t)
+    return tinc, tnew
+
+
 def incremental_sizes(reps: int = 3) -> None:
     """The incremental ratio as the graph grows: grids a x (a + 1), n = 3, a
     cycle-closing edge (corner to corner) and a hanging edge (at 2,2); CPU
@@ -217,15 +232,7 @@ def incremental_sizes(reps: int = 3) -> None:
         G = grid(a, a + 1)
         for kind, G2 in (("cycle", G.add_edge("1,1", f"{a},{a + 1}")),
                          ("hanging", G.add_hanging_edge("2,2", "new"))):
-            tinc = tnew = float("inf")
-            for _ in range(reps):
-                engine.clear_cache()
-                braid_group(G, 3, discrete=True)
-                _, t = clock(braid_group, G2, 3, discrete=True)
-                tinc = min(tinc, t)
-                engine.clear_cache()
-                _, t = clock(braid_group, G2, 3, discrete=True)
-                tnew = min(tnew, t)
+            tinc, tnew = incremental_vs_scratch(G, G2, 3, reps)
             print(f"grid{a}x{a + 1} |E|={G2.num_edges:<3d} {kind:<8s} incremental {tinc:.4f}s, "
                   f"from scratch {tnew:.4f}s ({tnew / tinc:.1f}x)", flush=True)
 
@@ -243,24 +250,13 @@ def incremental_families(reps: int = 3) -> None:
     for name, G in gs:
         first, last = G.vertices[0], G.vertices[-1]
         hub = G.vertices[max(range(G.num_vertices), key=G.degree)]
-        for n in range(2, 6):
+        for n in range(2, min(5, G.num_vertices) + 1):
             cells = []
             for kind, G2 in (("cycle", G.add_edge(first, last)),
                              ("hanging", G.add_hanging_edge(hub, "new"))):
-                if n > G.num_vertices:
-                    continue
-                tinc = tnew = float("inf")
-                for _ in range(reps):
-                    engine.clear_cache()
-                    braid_group(G, n, discrete=True)
-                    _, t = clock(braid_group, G2, n, discrete=True)
-                    tinc = min(tinc, t)
-                    engine.clear_cache()
-                    _, t = clock(braid_group, G2, n, discrete=True)
-                    tnew = min(tnew, t)
+                tinc, tnew = incremental_vs_scratch(G, G2, n, reps)
                 cells.append(f"{kind} {tinc:.4f}s / {tnew:.4f}s = {tnew / tinc:5.1f}x")
-            if cells:
-                print(f"{name:<9} |E|={G.num_edges:<3d} n={n}  " + ";  ".join(cells), flush=True)
+            print(f"{name:<9} |E|={G.num_edges:<3d} n={n}  " + ";  ".join(cells), flush=True)
 
 
 def incremental_kept(reps: int = 5) -> None:
