@@ -22,7 +22,7 @@ KEYWORDS = (
     "continue", "not", "and", "or", "mod", "rec",
 )
 #: Constants: shown like keywords but a distinct token, as GAP's manuals do.
-CONSTANTS = ("true", "false", "fail", "last", "last2", "last3")
+CONSTANTS = ("true", "false", "fail", "infinity", "last", "last2", "last3")
 #: The words of the ``graph ... end`` construction block (the paper's steps).
 GRAPH_WORDS = ("graph", "segment", "add", "hanging", "edge", "stretch", "close", "cycle")
 

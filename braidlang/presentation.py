@@ -249,6 +249,44 @@ class Presentation:
         """The invariants as GAP prints them, e.g. ``[ 0, 0, 2 ]``."""
         return gap_list(self.abelian_invariants())
 
+    # ------------------------------------------------------ word problem
+    def size(self) -> int | float:
+        """The order of the group (GAP's ``Size``): an integer or ``math.inf``.
+        A braid group decides it through its motions (it is torsion-free, so
+        finite only when trivial); see :mod:`braidlang.word_problem`.
+
+        >>> Presentation(["a"], [[1, 1, 1]]).size()
+        3
+        """
+        from .word_problem import size
+        return size(self)
+
+    def is_trivial(self) -> bool:
+        """Whether the group has one element (GAP's ``IsTrivial``)."""
+        from .word_problem import is_trivial
+        return is_trivial(self)
+
+    def is_abelian(self) -> bool:
+        """Whether the group is abelian (GAP's ``IsAbelian``)."""
+        from .word_problem import is_abelian
+        return is_abelian(self)
+
+    def equal(self, a, b) -> bool:
+        """Whether two words (Words or letter sequences) are the same element:
+        through the motions for a braid group, else where decidable
+        (:mod:`braidlang.word_problem`).
+
+        >>> Presentation(["a"], [[1, 1]]).equal([1], [-1])
+        True
+        """
+        from .word_problem import words_equal
+        return words_equal(self, a, b)
+
+    def element_order(self, w) -> int | float:
+        """The order of the element w (GAP's ``Order``): an integer or ``math.inf``."""
+        from .word_problem import element_order
+        return element_order(self, w)
+
     # ------------------------------------------------------ simplification
     def simplified(self, search_length: int = 15) -> "Presentation":
         """Tietze-simplified copy (GAP's ``SimplifiedFpGroup``); survivors keep

@@ -138,7 +138,7 @@ def test_runtime_and_error():
 
 @pytest.mark.parametrize("src, message", [
     ("Length(5);", "Length: expected a list, a string, a word or a motion, not an integer"),
-    ("Size(fail);", "Size: expected a list, a string, a word, a motion, a graph or a record, not fail"),
+    ("Size(fail);", "Size: expected a list, a string, a word, a motion, a graph, a record or a group, not fail"),
     ("SmallestSubdivision(Triod(), -1);",
      "SmallestSubdivision: the number of robots must be an integer >= 0, not -1"),
     ("Filtered([1], 5);", "Filtered: Filtered's second argument must be a function"),
@@ -310,7 +310,10 @@ def test_free_groups_and_words():
     assert s.run("a * b = b * a;") is False                 # a free group: reduced words differ
     assert s.run("a * a^-1 = b^0;") is True
     with pytest.raises(BraidlangError) as e:
-        s.run("G := F / [Comm(a, b)];; GeneratorsOfGroup(G)[1] = GeneratorsOfGroup(G)[2];")
+        # [x, y]^2 = 1 holds in Z^2, but no procedure of braidlang's sees it
+        s.run("G := F / [Comm(a, b)];; x := G.1;; y := G.2;; Comm(x, y)^2 = One(G);")
+    assert s.run("x = y;") is False  # their difference has infinite order in H_1
+    assert s.run("Comm(x, y)^y = One(G);") is True  # a conjugate of the relator
     assert "cannot decide whether these words are equal" in e.value.message
     assert s.run("LettersOfWord(a^-2 * b);") == [-1, -1, 2]
     assert s.run("G := F / [a^2, b^3];; AbelianInvariants(G);") == [2, 3]

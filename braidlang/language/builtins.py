@@ -34,4 +34,6 @@ KEYWORD_HELP = {
     "rec": "rec( a := 1, b := 2 ) is a record; r.a reads a component, r.a := 3 sets one.",
     "last": "last, last2, last3: the values of the last three statements shown in the REPL.",
     "quit": "quit; leaves the REPL (in a file: stops reading it).",
+    "infinity": "infinity\n\nWhat Size and Order give for an infinite group or an element of "
+                "infinite order. It is larger than every number and cannot be assigned.",
 }

@@ -208,7 +208,11 @@ def _size(interp, x):
     """Size(obj)
 
     The number of elements of a list or range (holes not counted), characters
-    of a string, vertices of a graph, steps of a motion, or components of a record."""
+    of a string, vertices of a graph, steps of a motion, or components of a
+    record; the order of a group (an integer or infinity)."""
+    if type(x).__name__ == "Presentation":
+        from .builtins_library import group_size
+        return group_size(x)
     if isinstance(x, list):
         return sum(1 for y in x if y is not HOLE)
     if isinstance(x, Record):
@@ -218,8 +222,8 @@ def _size(interp, x):
     try:
         return _length(interp, x)
     except LanguageError:  # Length's message leaves out what only Size takes
-        raise LanguageError(f"expected a list, a string, a word, a motion, a graph or a record, "
-                            f"not {type_name(x)}") from None
+        raise LanguageError(f"expected a list, a string, a word, a motion, a graph, a record "
+                            f"or a group, not {type_name(x)}") from None
 
 
 @builtin("List")
@@ -1241,12 +1245,32 @@ def _apply(interp, L, f):
     return NO_VALUE
 
 
+@builtin("One")
+def _one(interp, x):
+    """One(x)
+
+    The identity of x's kind, as GAP's One: 1 for a number, the identity word
+    of a group (or of a word's group), the motion that stays at a motion's
+    start.  IdFunc(x) is the function that returns x."""
+    if isinstance(x, (int, Fraction)) and not isinstance(x, bool):
+        return 1
+    if isinstance(x, GroupWord):
+        return GroupWord((), x.group, x.names)
+    if type(x).__name__ == "Presentation":
+        return GroupWord((), x)
+    if type(x).__name__ == "Motion":
+        from ..motion import Motion
+        return Motion(x.graph, x.start, (), x.ordered)
+    raise LanguageError(f"expected a number, a group, a word or a motion, not {type_name(x)}")
+
+
 @builtin("Identity")
 def _identity(interp, x):
     """Identity(x)
 
-    x itself (useful as a function argument)."""
-    return x
+    GAP's synonym of One(x): the identity of x's group (or 1, or the motion
+    that stays at a motion's start)."""
+    return _one(interp, x)
 
 
 @builtin("IdFunc")

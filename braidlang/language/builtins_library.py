@@ -879,7 +879,12 @@ def _freegroup(interp, *names):
 
 
 def quotient(P, rels):
-    """GAP's F / [relators] for a presentation P."""
+    """GAP's F / [relators] for a presentation P.
+
+    A braid group divided by loops that are all null-homotopic is the same
+    group, so it keeps its motions; divided by any other loop it is a new
+    group that is no braid group, so it keeps only the generators' names
+    (its words can no longer be compared through their motions)."""
     from ..presentation import Presentation
     letters = []
     for r in want_list(rels, "the relators"):
@@ -887,8 +892,16 @@ def quotient(P, rels):
             raise LanguageError("each relator must be a word in the generators of the group")
         letters.append(list(r.letters))
     old = [list(r.letters) for r in P.relators]
-    return Presentation(P.generators, old + letters, graph=P.graph, robots=P.robots,
-                        ordered=P.ordered, base=P.base)
+    gens = P.generators
+    if P.graph is not None and gens and all(g.motion is not None for g in gens):
+        from ..homotopy import is_null_homotopic
+        if all(is_null_homotopic(word_motion(gw(P, w))) for w in letters):
+            Q = Presentation(gens, old + letters, graph=P.graph, robots=P.robots,
+                             ordered=P.ordered, base=P.base, rewriter=P.rewriter,
+                             trace=P.trace, method=P.method, notes=P.notes)
+            Q._substitution = P._substitution
+            return Q
+    return Presentation(P.generator_names, old + letters)
 
 
 @builtin("GeneratorsOfGroup")
@@ -907,6 +920,62 @@ def _relators(interp, B):
     The relators of the presentation, as words in its generators."""
     B = want_presentation(B)
     return [gw(B, r.letters) for r in B.relators]
+
+
+def _gap_number(x):
+    """A library count (an int or math.inf) as a language value."""
+    from .values import Infinity
+    return Infinity if x == float("inf") else int(x)
+
+
+def group_size(P):
+    """Size(B) for a group: its order, or infinity."""
+    return _gap_number(want_presentation(P).size())
+
+
+@builtin("IsTrivial")
+def _istrivial(interp, B):
+    """IsTrivial(B)
+
+    Whether the group has one element.  A braid group decides it through its
+    motions (each generator's loop null-homotopic or not); another fp group
+    when its abelianization is infinite or coset enumeration finishes."""
+    return want_presentation(B).is_trivial()
+
+
+@builtin("IsAbelian")
+def _isabelian(interp, B):
+    """IsAbelian(B)
+
+    Whether the group is abelian: every two generators commute, decided
+    through the motions for a braid group."""
+    return want_presentation(B).is_abelian()
+
+
+@builtin("IsFinite")
+def _isfinite(interp, B):
+    """IsFinite(B)
+
+    Whether the group is finite.  Graph braid groups are torsion-free, so a
+    braid group is finite only when it is trivial."""
+    from .values import Infinity
+    return group_size(B) is not Infinity
+
+
+@builtin("Order")
+def _order(interp, x):
+    """Order(g) or Order(B)
+
+    The order of the element g (a word), or of the group B (as Size(B)):
+    an integer or infinity.  In a braid group every element but the identity
+    has infinite order."""
+    if isinstance(x, GroupWord):
+        if type(x.group).__name__ != "Presentation":
+            raise LanguageError("this word belongs to no group")
+        return _gap_number(x.group.element_order(x.letters))
+    if type(x).__name__ == "Presentation":
+        return group_size(x)
+    raise LanguageError(f"expected a word or a group, not {type_name(x)}")
 
 
 @builtin("AbelianInvariants")

@@ -27,7 +27,7 @@ from typing import Any
 
 from ..errors import BraidlangError
 from . import ast as A
-from .values import (Builtin, Closure, Fail, GroupWord, HOLE, NO_VALUE, Range, Record,
+from .values import (CONSTANTS, Builtin, Closure, Fail, GroupWord, HOLE, NO_VALUE, Range, Record,
                      equal, less, type_name, view)
 
 MAX_DEPTH = 2000          # braidlang call depth (GAP's recursion trap is similar)
@@ -269,6 +269,8 @@ class Interpreter:
             f = f.parent
         if name in self.builtins:
             raise self.error(node, f"'{name}' is a builtin function and cannot be assigned; choose another name")
+        if name in CONSTANTS:
+            raise self.error(node, f"'{name}' is a constant and cannot be assigned; choose another name")
         self.globals[name] = v
 
     def _list_target(self, node, obj):
@@ -712,6 +714,8 @@ class Interpreter:
         b = self.builtins.get(name)
         if b is not None:
             return b
+        if name in CONSTANTS:
+            return CONSTANTS[name]
         current = self.current
         try:
             loaded = self.session._autoload(name, node)
@@ -735,7 +739,7 @@ class Interpreter:
         (another case, or a letter or two different), or ''."""
         if len(name) < 3:
             return ""
-        names = set(self.globals) | set(self.builtins)
+        names = set(self.globals) | set(self.builtins) | set(CONSTANTS)
         f = self.frame
         while f is not None:
             names.update(k for k, v in f.vars.items() if v is not UNBOUND)
@@ -982,22 +986,10 @@ class Interpreter:
             return False
         if a.letters == b.letters:
             return True
-        P = a.group
-        gens = getattr(P, "generators", None) or []
-        if not getattr(P, "relators", None) and all(getattr(g, "motion", None) is None for g in gens):
-            return False  # a free group: distinct reduced words are distinct elements
-        if any(getattr(g, "motion", None) is None for g in gens):
-            raise self.error(node, "cannot decide whether these words are equal: the group's "
-                                   "generators carry no motions (equality is decided for braid groups)")
-        from .builtins_library import word_motion
+        from ..word_problem import UndecidedError, words_equal
         try:
-            from ..homotopy import are_homotopic
-        except ImportError:
-            raise self.error(node, "deciding whether two words are equal needs braidlang.homotopy, "
-                                   "which is not available") from None
-        try:
-            return bool(are_homotopic(word_motion(a), word_motion(b)))
-        except LanguageError as e:
+            return words_equal(a.group, a.letters, b.letters)
+        except UndecidedError as e:
             raise self.error(node, str(e)) from None
 
     def member(self, a, b, node) -> bool:

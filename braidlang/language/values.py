@@ -37,6 +37,36 @@ class _FailType:
 Fail = _FailType()
 
 
+class _InfinityType:
+    """GAP's ``infinity``: what Size and Order give for an infinite group or
+    an element of infinite order; larger than every number, equal only to
+    itself."""
+    __slots__ = ()
+
+    def __repr__(self) -> str:
+        return "infinity"
+
+    def __reduce__(self):
+        return "Infinity"
+
+    def __lt__(self, other) -> bool:
+        if isinstance(other, (int, Fraction, _InfinityType)) and not isinstance(other, bool):
+            return False
+        return NotImplemented
+
+    def __gt__(self, other) -> bool:
+        if isinstance(other, (int, Fraction)) and not isinstance(other, bool):
+            return True
+        if isinstance(other, _InfinityType):
+            return False
+        return NotImplemented
+
+
+Infinity = _InfinityType()
+# names bound to a value that cannot be assigned (GAP's read-only globals)
+CONSTANTS: dict[str, Any] = {"infinity": Infinity}
+
+
 class _NoValueType:
     """What a procedure call (``Print(1)``) returns: no value at all."""
     __slots__ = ()
@@ -273,6 +303,8 @@ def type_name(v: Any) -> str:
         return "a string"
     if v is Fail:
         return "fail"
+    if v is Infinity:
+        return "infinity"
     if isinstance(v, Range):
         return "a range"
     if isinstance(v, list):
@@ -328,8 +360,8 @@ def view(v: Any, _depth: int = 0) -> str:
             f"{int_string(v.numerator)}/{int_string(v.denominator)}"
     if isinstance(v, str):
         return '"' + _escape(v) + '"'
-    if v is Fail:
-        return "fail"
+    if v is Fail or v is Infinity:
+        return repr(v)
     if isinstance(v, Range):
         if v._len == 0:
             return "[  ]"
@@ -516,7 +548,7 @@ _KIND_ORDER = {"number": 0, "bool": 1, "fail": 2, "string": 3, "list": 4, "recor
 def _kind(v: Any) -> str:
     if isinstance(v, bool):
         return "bool"
-    if isinstance(v, (int, Fraction)):
+    if isinstance(v, (int, Fraction)) or v is Infinity:
         return "number"
     if v is Fail:
         return "fail"
@@ -678,6 +710,8 @@ def to_python(v: Any) -> Any:
     (the same object, so changes show on both sides)."""
     if v is Fail or v is NO_VALUE:
         return None
+    if v is Infinity:
+        return float("inf")
     if isinstance(v, Range):  # Python's own range: 0-based like every Python sequence
         return range(v.first, v.first + v._len * v.step, v.step)
     if isinstance(v, GroupWord):
@@ -694,6 +728,8 @@ def from_python(v: Any) -> Any:
     dicts -> records, callables -> builtins."""
     if v is None:
         return Fail
+    if isinstance(v, float) and v == float("inf"):
+        return Infinity
     if isinstance(v, (bool, int, str, Fraction, Range, Record, Closure, Builtin, GroupWord)):
         return v
     if isinstance(v, range):
