@@ -14,13 +14,15 @@ def counted(count: int, word: str, plural: str | None = None) -> str:
 
 
 def listing(words) -> str:
-    """``a``, ``a and b``, ``a, b and c``.
+    """``a``, ``a and b``, ``a, b and c`` (and ``""`` for no words).
 
-    >>> listing(["method", "ordered"]), listing(["x"])
-    ('method and ordered', 'x')
+    >>> listing(["method", "ordered"]), listing(["x"]), listing([])
+    ('method and ordered', 'x', '')
     """
     words = list(words)
-    return words[0] if len(words) == 1 else ", ".join(words[:-1]) + " and " + words[-1]
+    if len(words) <= 1:
+        return "".join(words)
+    return ", ".join(words[:-1]) + " and " + words[-1]
 
 
 def vertices_and_edges(num_vertices: int, num_edges: int) -> str:

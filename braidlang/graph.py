@@ -14,6 +14,7 @@ from __future__ import annotations
 import operator
 from collections import Counter
 from dataclasses import dataclass
+from numbers import Integral
 from typing import Iterable, Sequence
 
 import networkx as nx
@@ -137,7 +138,10 @@ class Graph:
         return f"<graph with {vertices_and_edges(self.num_vertices, self.num_edges)}>"
 
     def index(self, v: str | int) -> int:
-        """The index of a vertex given by name (or already an index)."""
+        """The index of a vertex given by name (or already an index: Python's
+        or numpy's integer, so ``np.int64(1)`` is index 1, not the vertex "1")."""
+        if not isinstance(v, (int, str)) and isinstance(v, Integral) and not isinstance(v, bool):
+            v = int(v)
         if isinstance(v, int) and not isinstance(v, bool):
             if 0 <= v < len(self.vertices):
                 return v

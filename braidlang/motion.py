@@ -23,7 +23,7 @@ import json
 from numbers import Integral
 from typing import Iterable, Iterator, Sequence
 
-from .english import configuration
+from .english import configuration, counted
 from .graph import Graph, GraphError
 
 
@@ -50,10 +50,25 @@ def letter_tail_head(graph: Graph, x: Letter) -> tuple[int, int]:
 
 
 def normalize_config(graph: Graph, config: Iterable, ordered: bool = False) -> tuple[int, ...]:
-    """Vertex indices of a configuration; unordered ones sorted, repeats rejected."""
+    """Vertex indices of a configuration (vertex names, or indices: Python's
+    or numpy's integers); unordered ones sorted, repeats rejected.
+
+    >>> import numpy as np
+    >>> from braidlang.families import path_graph      # vertices "1" .. "4"
+    >>> normalize_config(path_graph(3), np.array([2, 1])), normalize_config(path_graph(3), ["3", 1])
+    ((1, 2), (1, 2))
+    """
+    if isinstance(config, (str, bytes)):
+        # "12" would be read as the robots at "1" and "2"
+        raise MotionError(f"a configuration is a list of vertices, not the string {config!r} "
+                          f"(one robot at it: [{config!r}])")
+    try:
+        config = list(config)
+    except TypeError:
+        raise MotionError(f"a configuration is a list of vertices, not {config!r}") from None
     idx = tuple(graph.index(v) for v in config)
     if len(set(idx)) != len(idx):
-        raise MotionError(f"configuration {list(config)!r} puts two robots at one vertex")
+        raise MotionError(f"configuration {config!r} puts two robots at one vertex")
     return idx if ordered else tuple(sorted(idx))
 
 
@@ -76,7 +91,7 @@ class Motion:
         self.graph = graph
         self.ordered = bool(ordered)
         self.start_idx: tuple[int, ...] = normalize_config(graph, start, self.ordered)
-        self.word: tuple[Letter, ...] = tuple(int(x) for x in word)
+        self.word: tuple[Letter, ...] = _letters(word)
         self._end: tuple[int, ...] | None = None
         if check:
             self._end = self._run(validate=True)
@@ -107,8 +122,9 @@ class Motion:
             raise MotionError("a motion needs at least one configuration")
         cfgs = [normalize_config(graph, c, ordered) for c in configs]
         if edges is not None and len(edges) != len(cfgs) - 1:
-            raise MotionError(f"a motion of {len(cfgs)} configurations has {len(cfgs) - 1} steps, "
-                              f"but {len(edges)} edges were given")
+            raise MotionError(f"a motion of {counted(len(cfgs), 'configuration')} has "
+                              f"{counted(len(cfgs) - 1, 'step')}, but {counted(len(edges), 'edge')} "
+                              f"{'was' if len(edges) == 1 else 'were'} given")
         n = len(cfgs[0])
         word = []
         for s in range(len(cfgs) - 1):
@@ -292,7 +308,7 @@ class Motion:
         """Concatenation: first self, then other."""
         self._check_same_space(other)
         if self.end_idx != other.start_idx:
-            raise MotionError(f"cannot compose: the first motion ends at {list(self.end)} but the "
+            raise MotionError(f"cannot compose: the first motion ends at {configuration(self.end)} but the "
                               f"second starts at {configuration(other.start)}")
         m = Motion(self.graph, self.start_idx, self.word + other.word, self.ordered, check=False)
         m._end = other.end_idx
@@ -339,7 +355,7 @@ class Motion:
             if not self.ordered:
                 raise MotionError("only an ordered motion's parked robot takes a number")
             raise MotionError(f"the parked robot's number must be 0..{self.robots} (its place "
-                              f"among the {self.robots} robots), not {robot!r}")
+                              f"among the {counted(self.robots, 'robot')}), not {robot!r}")
         if self.ordered:
             st = list(self.start_idx)
             st.insert(len(st) if robot is None else robot, ui)
@@ -359,10 +375,16 @@ class Motion:
         """The same motion in a larger graph with the same vertex names;
         ``edge_map[k]`` is the index there of edge k (default: ``self.graph.origin``
         when ``graph`` is its parent)."""
+        if not isinstance(graph, Graph):
+            raise TypeError(f"a motion embeds into a Graph, not {type(graph).__name__}")
         if edge_map is None:
             if self.graph.parent is not graph and self.graph.parent != graph:
                 raise MotionError("give an edge map to embed a motion into this graph")
             edge_map = self.graph.origin
+        if len(edge_map) < self.graph.num_edges:
+            raise MotionError(f"cannot embed the motion: the edge map gives "
+                              f"{counted(len(edge_map), 'edge')}, but the motion's graph has "
+                              f"{counted(self.graph.num_edges, 'edge')}")
         names = self.graph.vertices
         missing = [names[i] for i in sorted(set(self.start_idx)) if names[i] not in graph]
         if missing:
@@ -374,7 +396,7 @@ class Motion:
             same = checked.get(k)
             if same is None:
                 kk = edge_map[k]
-                if not (isinstance(kk, int) and 0 <= kk < graph.num_edges):
+                if not (_is_index(kk) and 0 <= kk < graph.num_edges):
                     raise MotionError(f"cannot embed the motion: edge {k} maps to {kk!r}, "
                                       f"which is not an edge of the graph")
                 u, v = self.graph.edges[k]
@@ -387,7 +409,7 @@ class Motion:
                     raise MotionError(f"cannot embed the motion: edge {k} ({u} - {v}) and edge "
                                       f"{kk} of the graph ({a} - {b}) do not join the same vertices")
                 checked[k] = same
-            word.append((edge_map[k] + 1) * (1 if (x > 0) == same else -1))
+            word.append((int(edge_map[k]) + 1) * (1 if (x > 0) == same else -1))
         return Motion(graph, [names[i] for i in self.start_idx], word, self.ordered, check=False)
 
     def __eq__(self, other: object) -> bool:
@@ -540,6 +562,29 @@ def _edge_spec(spec) -> tuple[int, int]:
     if not _is_index(spec):
         raise MotionError(f"bad edge {spec!r}: use an index or [index, -1]")
     return int(spec), 1
+
+
+def _letters(word: Iterable) -> tuple[Letter, ...]:
+    """A motion's letters as a tuple of ints; a letter that is no integer (a
+    float, a string, a bool) is an error, not rounded or parsed.
+
+    >>> _letters([1, -2])
+    (1, -2)
+    >>> _letters([1.5])
+    Traceback (most recent call last):
+    ...
+    braidlang.motion.MotionError: step 1: 1.5 is not a letter (edge k is +-(k+1))
+    """
+    if isinstance(word, (str, bytes)):
+        raise MotionError(f"the letters must be a list of integers, not the string {word!r}")
+    try:
+        w = tuple(word)
+    except TypeError:
+        raise MotionError(f"the letters must be a list of integers, not {word!r}") from None
+    for s, x in enumerate(w):
+        if type(x) is not int and not _is_index(x):  # the first test is the common, fast one
+            raise MotionError(f"step {s + 1}: {x!r} is not a letter (edge k is +-(k+1))")
+    return tuple(int(x) for x in w)
 
 
 def _is_index(x) -> bool:

@@ -160,7 +160,11 @@ def _check_problem(graph: Graph, start: Iterable, goal: Iterable) -> tuple[_Net,
 
 
 def _config_list(config, what: str) -> list:
-    """A configuration given as any iterable of vertices, as a list."""
+    """A configuration given as any iterable of vertices, as a list (a string
+    is refused: ``"12"`` would be the robots at ``"1"`` and ``"2"``)."""
+    if isinstance(config, (str, bytes)):
+        raise PlanningError(f"the {what} configuration must be a list of vertices, not the string "
+                            f"{config!r} (one robot there: [{config!r}])")
     try:
         return list(config)
     except TypeError:
@@ -399,7 +403,7 @@ def extreme_positions(G: Graph, positions: Iterable) -> list:
     >>> extreme_positions(cycle(5), ["1", "3", "4"])
     ['1', '3', '4']
     """
-    positions = list(positions)
+    positions = _config_list(positions, "given")
     idx = _indices(G, positions, "given")
     mask = extreme_mask(_net(G).A, idx)
     return [p for p, e in zip(positions, mask) if e]
@@ -575,10 +579,20 @@ def _ordered_component(net: _Net, c: int, R: list[int], S: list[int], T: list[in
                             "can move")
     deg = np.diff(net.A.indptr)[Vc]
     n_edges = int(deg.sum()) // 2
-    if deg.max() <= 2 and n_edges == Nc - 1:
-        return _path_word(net, R, S, T, Vc, method)
-    if deg.max() == 2 and deg.min() == 2 and n_edges == Nc:
-        return _cycle_word(net, R, S, T, Vc)
+    path = deg.max() <= 2 and n_edges == Nc - 1
+    if path or (deg.max() == 2 and deg.min() == 2 and n_edges == Nc):
+        try:
+            return (_path_word(net, R, S, T, Vc, method) if path else _cycle_word(net, R, S, T, Vc))
+        except PlanningError as err:
+            if int(np.count_nonzero(net.labels[net.u] == c)) == n_edges:
+                raise
+            # a loop or a multiple edge: the graph is no path (cycle), only what robots
+            # stepping from vertex to vertex see of it; moving continuously they can pass
+            shape = "path" if path else "cycle"
+            raise PlanningError(f"{err} (the component of {where!r} is a {shape} once its loops and "
+                                "multiple edges are dropped, and robots at vertices moving one edge "
+                                "at a time never use them to pass; moving continuously along the "
+                                f"edges they can: plan on {_subdivision_for(k)})") from None
     if _perm_count(Nc, k, exhaustive_limit) <= exhaustive_limit:
         found = _ordered_search(net, S, T, exhaustive_limit + 1)
         if found is None:
@@ -596,7 +610,8 @@ def _ordered_component(net: _Net, c: int, R: list[int], S: list[int], T: list[in
         from .loop_group import _orbit_obstruction
         why, followed = _orbit_obstruction(net, Vc, after, T, R)
         if why:
-            raise PlanningError(f"no motion exists in the component of {where!r}: {why}")
+            raise PlanningError(f"no motion exists in the component of {where!r}: {why}"
+                                + _discrete_hint(G, where, k))
     # a swap needs two free vertices at a junction: with one, none exists
     # (and trying was most of a "no" on a 50 x 50 grid: 18 of 19 s)
     fix = _swap_correction(net, after, T) if Nc - k >= 2 else None
@@ -610,7 +625,8 @@ def _ordered_component(net: _Net, c: int, R: list[int], S: list[int], T: list[in
         from .loop_group import _loop_word  # loop_group builds on this module: imported here
         kind, val = _loop_word(net, Vc, S, T, group_limit, group_robots, R, followed=followed)
         if kind == "no":
-            raise PlanningError(f"no motion exists in the component of {where!r}: {val}")
+            raise PlanningError(f"no motion exists in the component of {where!r}: {val}"
+                                + _discrete_hint(G, where, k))
         if kind == "word":
             return _erase_loops(net, S, val)
         why = val
@@ -629,7 +645,34 @@ def _ordered_component(net: _Net, c: int, R: list[int], S: list[int], T: list[in
 def _crowded_message(G: Graph, R: list[int], where: str, Nc: int, k: int) -> str:
     return (f"no motion exists: in the component of {where!r} ({k} robots on {Nc} vertices) the robots "
             "are too crowded to be permuted as required (exhaustive search of the ordered "
-            "configuration space)")
+            "configuration space)" + _discrete_hint(G, where, k))
+
+
+def _discrete_hint(G: Graph, where: str, k: int) -> str:
+    """For a "no" that may be an artefact of the discrete model: where the
+    component of ``where`` is not subdivided enough for k robots (MATH.md 2),
+    robots moving continuously along its edges can do more (3 robots on the
+    unsubdivided triod cannot exchange here, but can on the triod itself).
+
+    >>> from braidlang.families import star
+    >>> _discrete_hint(star(3), "1", 3)[:60]
+    ' (robots at vertices moving one edge at a time; moving conti'
+    >>> _discrete_hint(star(3).smallest_subdivision(3), "1", 3)
+    ''
+    """
+    lab = G.component_labels()
+    c = lab[G.index(where)]
+    comp = G.subgraph([i for i in range(G.num_vertices) if lab[i] == c],
+                      [j for j, (a, _) in enumerate(G.ends) if lab[a] == c])
+    if comp.is_sufficiently_subdivided(k):
+        return ""
+    return (" (robots at vertices moving one edge at a time; moving continuously along the "
+            f"edges they have more room: plan on {_subdivision_for(k)})")
+
+
+def _subdivision_for(k: int) -> str:
+    """How to name the subdivision to plan on, for Python and the language alike."""
+    return f"G.smallest_subdivision({k}), SmallestSubdivision(G, {k}) in the language"
 
 
 def _perm_count(N: int, k: int, cap: int) -> int:

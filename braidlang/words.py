@@ -345,8 +345,8 @@ class Word:
     # -------------------------------------------------------------- parsing
     @classmethod
     def parse(cls, text: str, names: Sequence[str] | None = None) -> "Word":
-        """Read GAP-style text: products ``*``, quotients ``/``, powers ``^k``,
-        conjugates ``a^b``, parentheses, ``Comm(a, b)``, ``F.3`` (generator 3,
+        """Read GAP-style text: products ``*``, quotients ``/``, powers ``^k``
+        (and ``^(-k)``), conjugates ``a^b``, parentheses, ``Comm(a, b)``, ``F.3`` (generator 3,
         1-based, whatever the prefix), ``One(F)`` and ``<identity ...>``.
         Without ``names``, ``g1, g2, ...`` are understood.
 
@@ -354,6 +354,8 @@ class Word:
         a*b^-1*a*b*a*b
         >>> Word.parse("F.2^F.1 / F.2", ["x", "y"]).letters
         (-1, 2, 1, -2)
+        >>> print(Word.parse("(a*b)^(-1)", ["a", "b"]))
+        b^-1*a^-1
         """
         return _Parser(text, names).parse()
 
@@ -429,9 +431,25 @@ class _Parser:
                 if t[0] != "int":
                     raise self.error("expected an integer after '-'")
                 w = w ** (-int(t[1]))
+            elif (e := self._bracketed_exponent()) is not None:  # GAP's "a^(-1)"
+                w = w ** e
             else:
                 w = w.conjugate(self.atom())
         return w
+
+    def _bracketed_exponent(self) -> int | None:
+        """An exponent in parentheses, ``(-1)`` or ``( - 2 )``, taken if it is
+        one (else nothing is taken: ``a^(b*c)`` is a conjugate)."""
+        toks, i = self.toks, self.i
+        if i >= len(toks) or toks[i][1] != "(":
+            return None
+        j, sign = i + 1, 1
+        if j < len(toks) and toks[j][1] == "-":
+            j, sign = j + 1, -1
+        if j + 1 < len(toks) and toks[j][0] == "int" and toks[j + 1][1] == ")":
+            self.i = j + 2
+            return sign * int(toks[j][1])
+        return None
 
     def atom(self) -> Word:
         t = self.peek()
