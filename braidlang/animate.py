@@ -19,6 +19,7 @@ seconds: the robot moves for three quarters of it and rests for the rest.
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Iterable, Sequence
@@ -80,14 +81,15 @@ def animate(motion: Motion, path: str | Path | None = None, *, fps: float = 2.0,
             hold: float = 1.0, frames_per_step: int | None = None, edge_labels: bool = False,
             vertex_labels: bool = True, numbers: bool | None = None, title: str | None = None,
             width: float | None = None, height: float | None = None, scale: float = 1.0,
-            id_prefix: str | None = None) -> str:
+            id_prefix: str | None = None, edge_base: int = 0) -> str:
     """The motion as a self-contained animated SVG, returned as text; ``path``
     (``.svg`` or ``.gif``) is written too.  ``fps`` is steps per second;
     ``hold`` the pause, in steps, at the start and at the end; the GIF has
     ``1 + len(motion) * frames_per_step`` frames (default: 4 a step, fewer for
     motions over 100 steps).  Robots keep their colours
     (numbered when ordered or more than 10); the moving robot gets a ring and
-    its edge a glow; a counter shows the step.
+    its edge a glow; a counter shows the step.  Edge labels and tooltips
+    number edges from ``edge_base`` (1 in the language).
 
     >>> from braidlang.families import cycle
     >>> animate(Motion(cycle(4), ["1"], [1, 2, 3, 4]), fps=4).count("keyTimes") >= 2
@@ -95,14 +97,14 @@ def animate(motion: Motion, path: str | Path | None = None, *, fps: float = 2.0,
     """
     sc, frame = motion_scene(motion, edge_labels=edge_labels, vertex_labels=vertex_labels,
                              numbers=numbers, title=title, width=width, height=height, fps=fps,
-                             hold=hold, id_prefix=id_prefix)
+                             hold=hold, id_prefix=id_prefix, edge_base=edge_base)
     svg = to_svg(sc)
     if path is not None:
         p = Path(path)
         if p.suffix.lower() == ".gif":
             gif(motion, p, fps=fps, hold=hold, frames_per_step=frames_per_step,
                 edge_labels=edge_labels, vertex_labels=vertex_labels, numbers=numbers, title=title,
-                width=width, height=height, scale=scale)
+                width=width, height=height, scale=scale, edge_base=edge_base)
         elif p.suffix.lower() == ".svg":
             p.write_text(svg, encoding="utf-8")
         else:
@@ -120,7 +122,7 @@ def _counter_box(frame: Frame, n: int) -> tuple[float, float, float, float]:
 def motion_scene(motion: Motion, *, edge_labels: bool = False, vertex_labels: bool = True,
                  numbers: bool | None = None, title: str | None = None, width: float | None = None,
                  height: float | None = None, fps: float = 2.0, hold: float = 1.0,
-                 id_prefix: str | None = None) -> tuple[Scene, Frame]:
+                 id_prefix: str | None = None, edge_base: int = 0) -> tuple[Scene, Frame]:
     """The animated scene: the graph, then SMIL-animated highlights, robots and counter."""
     if fps <= 0:
         raise ValueError("fps (steps per second) must be positive")
@@ -136,7 +138,7 @@ def motion_scene(motion: Motion, *, edge_labels: bool = False, vertex_labels: bo
     kt = lambda t: _kt(t, total, digits)  # noqa: E731
     common = f'dur="{dur}" repeatCount="indefinite"'
     base, _ = graph_scene(g, frame=frame, edge_labels=edge_labels, vertex_labels=vertex_labels,
-                          title=title)
+                          title=title, edge_base=edge_base)
     sc = Scene(frame.width, frame.height, title=title or f"motion of {counted(motion.robots, 'robot')} in {counted(n, 'step')}")
     # highlights under the edges: one discrete opacity animation per used edge
     per_edge: dict[int, list[int]] = {}
@@ -270,7 +272,7 @@ def _counter_svg(frame: Frame, n: int, h0: int, total: int, pre: str, kt, common
 def frames(motion: Motion, *, frames_per_step: int = 4, edge_labels: bool = False,
            vertex_labels: bool = True, numbers: bool | None = None, title: str | None = None,
            width: float | None = None, height: float | None = None, scale: float = 1.0,
-           supersample: int = 3) -> list:
+           supersample: int = 3, edge_base: int = 0) -> list:
     """Pillow RGB images: the start, then ``frames_per_step`` frames per step.
 
     The graph is painted once (large, then shrunk: smooth lines); each edge's
@@ -283,7 +285,7 @@ def frames(motion: Motion, *, frames_per_step: int = 4, edge_labels: bool = Fals
     frame = frame_for(g, width=width, height=height, extra_bottom=24)
     tr = track(motion, frame)
     base, _ = graph_scene(g, frame=frame, edge_labels=edge_labels, vertex_labels=vertex_labels,
-                          title=title)
+                          title=title, edge_base=edge_base)
     numbered = _numbered(motion, numbers)
     n = len(motion)
     S = scale * supersample
@@ -430,7 +432,8 @@ def gif(motion: Motion, path: str | Path, *, fps: float = 2.0, hold: float = 1.0
 # ------------------------------------------------------------ traces
 def trace_scene(motion: Motion, *, edge_labels: bool = False, vertex_labels: bool = True,
                 numbers: bool | None = None, title: str | None = None, width: float | None = None,
-                height: float | None = None, frame: Frame | None = None) -> tuple[Scene, Frame]:
+                height: float | None = None, frame: Frame | None = None,
+                edge_base: int = 0) -> tuple[Scene, Frame]:
     """A still picture of a whole motion: each robot at its start, every edge it
     uses drawn beside the graph's edge in the robot's colour."""
     g = motion.graph
@@ -438,7 +441,7 @@ def trace_scene(motion: Motion, *, edge_labels: bool = False, vertex_labels: boo
         frame = frame_for(g, width=width, height=height)
     tr = track(motion, frame)
     base, _ = graph_scene(g, frame=frame, edge_labels=edge_labels, vertex_labels=vertex_labels,
-                          title=title)
+                          title=title, edge_base=edge_base)
     sc = Scene(frame.width, frame.height, title=title)
     used: dict[tuple[int, int], None] = {}
     for r, k in zip(tr.robot, tr.edge):
@@ -565,6 +568,23 @@ def _wrap(text: str, width: int) -> list[str]:
     return lines
 
 
+_EDGE_NUMBERS = re.compile(r"\b(edges?) (\d+(?:(?:, | and |, and )\d+)*)")
+
+
+def _renumbered(text: str, base: int) -> str:
+    """``text`` with "edge 3", "edges 2, 1, 0", "loop edge 4" counted from ``base``
+    instead of 0 (the same rule as the language's ``one_based``).
+
+    >>> _renumbered("two robots swap at v using edges 2, 1, 0; edge 4 (a - b)", 1)
+    'two robots swap at v using edges 3, 2, 1; edge 5 (a - b)'
+    """
+    if not base:
+        return text
+    return _EDGE_NUMBERS.sub(
+        lambda m: f"{m.group(1)} " + re.sub(r"\d+", lambda d: str(int(d.group()) + base), m.group(2)),
+        text)
+
+
 def _cut(lines: list[str], keep: int) -> list[str]:
     """The first ``keep`` lines; the last of them ends in an ellipsis when
     lines were left out, so a cut description does not read as complete."""
@@ -574,11 +594,21 @@ def _cut(lines: list[str], keep: int) -> list[str]:
 
 
 def generator_sheet(presentation, path: str | Path | None = None, *, columns: int | None = None,
-                    cell: float = 240.0, fps: float = 2.0, animated: bool | None = None) -> str:
+                    cell: float = 240.0, fps: float = 2.0, animated: bool | None = None,
+                    edge_base: int = 0) -> str:
     """One small picture per generator with its name and description: animations
     in an SVG sheet, still traces in a PNG (or when ``animated=False``).
     ``presentation.generators[i]`` needs ``.name``, ``.motion`` and
-    ``.description``.  Returns the SVG text."""
+    ``.description``.  Returns the SVG text.  The edge labels and the edge
+    numbers in the descriptions (which the library writes from 0) count
+    from ``edge_base``: the language passes 1, as its ``Description`` does.
+
+    >>> from braidlang.groups import braid_group
+    >>> from braidlang.families import star
+    >>> sheet = generator_sheet(braid_group(star(3), 2), edge_base=1)
+    >>> "using edges 3, 2, 1" in sheet, ">0</text>" in sheet
+    (True, False)
+    """
     gens = list(presentation.generators)
     suffix = Path(path).suffix.lower() if path is not None else ".svg"
     if suffix not in (".svg", ".png"):  # before drawing every generator
@@ -596,7 +626,7 @@ def generator_sheet(presentation, path: str | Path | None = None, *, columns: in
         m = getattr(gen, "motion", None)
         cx, cy = (i % cols) * cell, (i // cols) * (cell + text_h)
         name = getattr(gen, "name", f"g{i + 1}")
-        desc = getattr(gen, "description", "") or ""
+        desc = _renumbered(getattr(gen, "description", "") or "", edge_base)
         if m is None:  # e.g. a presentation read from GAP text: no motion to show
             sheet.add(Text(cx + cell / 2, cy + cell / 2, "(no motion)", 11, "#777777", "middle"))
             sheet.add(Text(cx + cell / 2, cy + cell + 14, name, 12, INK, "middle", bold=True))
@@ -605,9 +635,10 @@ def generator_sheet(presentation, path: str | Path | None = None, *, columns: in
         labels = m.graph.num_edges <= 24
         if animated:
             sc, fr = motion_scene(m, fps=fps, width=cell, height=cell, edge_labels=labels,
-                                  id_prefix=f"g{i}" + unique_prefix(i, m.graph.vertices, m.word))
+                                  id_prefix=f"g{i}" + unique_prefix(i, m.graph.vertices, m.word),
+                                  edge_base=edge_base)
         else:
-            sc, fr = trace_scene(m, width=cell, height=cell, edge_labels=labels)
+            sc, fr = trace_scene(m, width=cell, height=cell, edge_labels=labels, edge_base=edge_base)
         cells.append((cx, cy, sc))
         sheet.add(Text(cx + cell / 2, cy + cell + 14, f"{name}  ({counted(len(m), 'step')})", 12, INK,
                        "middle", bold=True))

@@ -23,6 +23,7 @@ from pathlib import Path
 from typing import Iterable, Sequence
 from xml.sax.saxutils import escape
 
+from .english import configuration
 from .graph import Graph
 from .layout import Cubic, Layout, Point, bezier_point, bezier_tangent, is_straight, layout
 
@@ -186,8 +187,10 @@ def vertex_kind(graph: Graph, i: int, original: bool) -> str:
 def graph_scene(graph: Graph, *, frame: Frame | None = None, edge_labels: bool = False,
                 vertex_labels: bool = True, subdivision_labels: bool = False,
                 highlight_edges: Iterable[int] = (), title: str | None = None,
-                **place_args) -> tuple[Scene, Frame]:
-    """The scene of a graph alone (edges, vertices, names)."""
+                edge_base: int = 0, **place_args) -> tuple[Scene, Frame]:
+    """The scene of a graph alone (edges, vertices, names).  Edge labels and
+    tooltips number edges from ``edge_base``: 0 as in the library and JSON, 1
+    as in the language (``Edges(G)[k]``)."""
     if frame is None:
         frame = frame_for(graph, **place_args)
     L = frame.layout
@@ -199,11 +202,11 @@ def graph_scene(graph: Graph, *, frame: Frame | None = None, edge_labels: bool =
     for k, c in enumerate(L.curves):
         u, v = graph.edges[k]
         sc.add(Curve([c], EDGE, 2.2 if not sub else 2.4, "edge", id=str(k),
-                     title=f"edge {k}: {u} - {v}"))
+                     title=f"edge {k + edge_base}: {u} - {v}"))
     if edge_labels:
         labels: list = []
         for k, c in enumerate(L.curves):
-            _edge_label(sc, frame, k, c, labels)
+            _edge_label(sc, frame, k, c, labels, edge_base)
         for it in labels:  # after every arrow, so that no arrow hides a number
             sc.add(it)
     for i, (x, y) in enumerate(L.pos):
@@ -240,7 +243,7 @@ def graph_scene(graph: Graph, *, frame: Frame | None = None, edge_labels: bool =
     return sc, frame
 
 
-def _edge_label(sc: Scene, frame: Frame, k: int, c: Cubic, labels: list) -> None:
+def _edge_label(sc: Scene, frame: Frame, k: int, c: Cubic, labels: list, edge_base: int = 0) -> None:
     x, y = bezier_point(c, 0.5)
     tx, ty = bezier_tangent(c, 0.5)
     n = math.hypot(tx, ty) or 1.0
@@ -254,7 +257,7 @@ def _edge_label(sc: Scene, frame: Frame, k: int, c: Cubic, labels: list) -> None
                  EDGE, 0.0, "edge-arrow", fill=EDGE))
     off = frame.font * 0.9
     size = frame.font * 0.85
-    labels.append(Text(x - ty * off, y + tx * off + size * 0.35, str(k), size, "#1d4f91", "middle",
+    labels.append(Text(x - ty * off, y + tx * off + size * 0.35, str(k + edge_base), size, "#1d4f91", "middle",
                        halo=True, cls="edge-label"))
 
 
@@ -270,20 +273,34 @@ def robot_items(frame: Frame, x: float, y: float, i: int, label: str | None, cls
 
 
 def config_indices(graph: Graph, config: Iterable) -> list[int]:
+    """The vertex indices of a configuration, one robot a vertex.
+
+    >>> from braidlang.families import star
+    >>> config_indices(star(3), ["1", "v"])
+    [0, 1]
+    >>> config_indices(star(3), ["1", "1"])
+    Traceback (most recent call last):
+    ...
+    ValueError: a configuration puts two robots at one vertex: [1, 1] (two robots at 1)
+    """
+    config = list(config)
     out = [graph.index(v) for v in config]
     if len(set(out)) != len(out):
-        raise ValueError(f"a configuration puts two robots at one vertex: {list(config)}")
+        twice = next(graph.name(i) for k, i in enumerate(out) if i in out[:k])
+        # as the language shows configurations, not as a Python list
+        raise ValueError(f"a configuration puts two robots at one vertex: "
+                         f"{configuration(graph.name(i) for i in out)} (two robots at {twice})")
     return out
 
 
 def scene(graph: Graph, config: Sequence | None = None, *, ordered: bool | None = None,
           edge_labels: bool = False, vertex_labels: bool = True, subdivision_labels: bool = False,
           highlight_edges: Iterable[int] = (), title: str | None = None, width: float | None = None,
-          height: float | None = None) -> Scene:
+          height: float | None = None, edge_base: int = 0) -> Scene:
     """The scene :func:`draw` paints."""
     sc, frame = graph_scene(graph, edge_labels=edge_labels, vertex_labels=vertex_labels,
                             subdivision_labels=subdivision_labels, highlight_edges=highlight_edges,
-                            title=title, width=width, height=height)
+                            title=title, width=width, height=height, edge_base=edge_base)
     if config is not None:
         idx = config_indices(graph, config)
         numbered = bool(ordered) if ordered is not None else False
@@ -297,18 +314,23 @@ def scene(graph: Graph, config: Sequence | None = None, *, ordered: bool | None 
 def draw(graph: Graph, path: str | Path | None = None, config: Sequence | None = None, *,
          edge_labels: bool = False, vertex_labels: bool = True, subdivision_labels: bool = False,
          ordered: bool | None = None, highlight_edges: Iterable[int] = (), title: str | None = None,
-         width: float | None = None, height: float | None = None, scale: float = 1.0) -> str:
+         width: float | None = None, height: float | None = None, scale: float = 1.0,
+         edge_base: int = 0) -> str:
     """Draw ``graph`` (with robots at ``config`` if given) and return the SVG text;
     also write ``path`` when given, as SVG or PNG by its suffix.  Robots of an
-    ordered configuration carry their numbers.
+    ordered configuration carry their numbers.  Edges are numbered from
+    ``edge_base`` (the language's ``Draw`` passes 1, its numbering).
 
     >>> from braidlang.families import cycle
     >>> draw(cycle(3)).startswith('<svg')
     True
+    >>> [">3</text>" in draw(cycle(3), edge_labels=True, vertex_labels=False, edge_base=b)
+    ...  for b in (0, 1)]
+    [False, True]
     """
     sc = scene(graph, config, ordered=ordered, edge_labels=edge_labels, vertex_labels=vertex_labels,
                subdivision_labels=subdivision_labels, highlight_edges=highlight_edges, title=title,
-               width=width, height=height)
+               width=width, height=height, edge_base=edge_base)
     svg = to_svg(sc)
     if path is not None:
         write(sc, path, svg, scale=scale)

@@ -427,12 +427,25 @@ def read_edge_list(source: str | os.PathLike | Iterable[str], *, comments: str =
     in order of first appearance; a line ``u u`` is a loop, a repeated line a
     multiple edge.
 
+    A one-line string that names no file but looks like a file name (a
+    directory separator, or a suffix such as ``.txt``) is a missing file, not
+    the text ``u v``: ``"data/my graph.txt"`` must not become the edge
+    ``data/my - graph.txt``.
+
     >>> read_edge_list(["1 2", "2 3", "3 1", "1 1"]).is_loop(3)
     True
+    >>> read_edge_list("no such dir/g.edgelist")
+    Traceback (most recent call last):
+    ...
+    braidlang.interchange.InterchangeError: cannot read the edge list 'no such dir/g.edgelist': no such file
     """
     # networkx.parse_edgelist reads the same lines but returns the edges grouped
     # by node and may flip their direction, and our edges are ordered and
     # directed (edge i is the i-th pair), so the few lines are parsed here.
+    if isinstance(source, str) and "\n" not in source and not os.path.isfile(source) \
+            and _looks_like_a_path(source):
+        raise InterchangeError(f"cannot read the edge list {source!r}: "
+                               + ("it is a directory" if os.path.isdir(source) else "no such file"))
     if isinstance(source, os.PathLike) or (isinstance(source, str) and "\n" not in source
                                            and os.path.isfile(source)):
         with open(source, encoding="utf-8") as f:
@@ -457,6 +470,19 @@ def read_edge_list(source: str | os.PathLike | Iterable[str], *, comments: str =
         vertices.setdefault(v)
         edges.append((u, v))
     return Graph.from_edges(list(vertices), edges)
+
+
+# suffixes of edge-list files (networkx writes whatever name it is given)
+_EDGE_LIST_SUFFIXES = (".txt", ".edgelist", ".edges", ".el", ".csv", ".tsv", ".dat", ".json")
+
+
+def _looks_like_a_path(text: str) -> bool:
+    """Whether a one-line string is meant as a file name rather than as an edge list."""
+    t = text.strip()
+    if not t or t.startswith("#"):
+        return False
+    return (os.sep in t or (os.altsep is not None and os.altsep in t)
+            or t.lower().endswith(_EDGE_LIST_SUFFIXES) or os.path.isdir(t))
 
 
 def write_edge_list(graph: Graph, path: str | os.PathLike | None = None) -> str:

@@ -74,6 +74,7 @@ class TranscriptResult:
     blocks: int
     failures: list[Failure] = field(default_factory=list)
     actual: str = ""            # the transcript with the actual outputs (for --update)
+    steps: int = 0              # evaluation steps the inputs took
 
     def __bool__(self) -> bool:
         return self.passed
@@ -138,7 +139,8 @@ def _compared_end(lines: list[str], start: int, stop: int) -> int:
 
 
 def run_transcript_text(text: str, path: str = "<transcript>", session=None, *,
-                        file_positions: bool = False) -> TranscriptResult:
+                        file_positions: bool = False, deadline: float | None = None,
+                        max_steps: int | None = None) -> TranscriptResult:
     """Run a transcript given as text; ``session`` defaults to a fresh one.
 
     The session's ``out`` must be the capturing stream, so a caller-made session
@@ -147,9 +149,18 @@ def run_transcript_text(text: str, path: str = "<transcript>", session=None, *,
     with ``file_positions`` they name ``path`` and the line in the transcript
     (``t.tst:12:5: error: ...``), as files run by :func:`run_transcript` do.
 
+    A Ctrl-C stops the whole transcript (KeyboardInterrupt), not only the
+    input it hit, which the session turns into an ``interrupted`` error.
+    ``deadline`` (a ``time.monotonic()`` value) and ``max_steps`` bound the
+    whole transcript, not each input: ``Test`` inside a capped session passes
+    the caller's limits on.  Past either, the run stops with ``_Timeout`` /
+    :class:`TranscriptLimitError`.
+
     >>> r = run_transcript_text("# c\\nbrd> 1/0;\\n", "t.tst", file_positions=True)
     >>> r.failures[0].actual[0]
     't.tst:2:3: error: division by zero'
+    >>> run_transcript_text("brd> 1;\\n1\\nbrd> quit;\\nbrd> 2;\\n3\\n").summary()
+    '<transcript>: ok (1 inputs)'
     """
     blocks = parse_transcript(text)
     if session is None:
@@ -161,24 +172,37 @@ def run_transcript_text(text: str, path: str = "<transcript>", session=None, *,
     failures: list[Failure] = []
     # Replace expected outputs by actual ones from the bottom up, so indices stay valid.
     replacements: list[tuple[int, int, list[str]]] = []
-    for block in blocks:
-        if is_quit(block.source):
-            break
-        buf = capture.stream
-        buf.seek(0)
-        buf.truncate()
-        capture.at_line_start = True
-        if file_positions:  # blank lines up to the input's own line in the file
-            evaluate(session, "\n" * (block.line - 1) + block.source, capture, name=path)
-        else:
-            evaluate(session, block.source, capture)
-        capture.newline_if_needed()
-        got = _normalize(buf.getvalue().splitlines())
-        if got != block.expected:
-            failures.append(Failure(block.line, block.source, block.expected, got))
-            replacements.append((block.output_start, block.output_end, got))
-        if quit_requested(session):
-            break
+    ran = 0  # the inputs compared (not those after a quit;)
+    used = 0  # evaluation steps of the inputs so far (for max_steps)
+    with _InterruptWatch() as watch:
+        for block in blocks:
+            if is_quit(block.source):
+                break
+            _cap(session, deadline, max_steps, used)
+            interp = getattr(session, "interp", None)
+            if interp is not None:  # a ?Name input runs nothing: count from 0 each time
+                interp.steps = 0
+            buf = capture.stream
+            buf.seek(0)
+            buf.truncate()
+            capture.at_line_start = True
+            if file_positions:  # blank lines up to the input's own line in the file
+                evaluate(session, "\n" * (block.line - 1) + block.source, capture, name=path)
+            else:
+                evaluate(session, block.source, capture)
+            # the session has turned a Ctrl-C into an "interrupted" error: stop here
+            if watch.hit:
+                raise KeyboardInterrupt
+            used += getattr(interp, "steps", 0)
+            ran += 1
+            capture.newline_if_needed()
+            got = _normalize(buf.getvalue().splitlines())
+            if got != block.expected:
+                failures.append(Failure(block.line, block.source, block.expected, got))
+                replacements.append((block.output_start, block.output_end, got))
+            if quit_requested(session):
+                break
+    _cap(session, deadline, max_steps, used, final=True)
     for start, end, got in reversed(replacements):
         actual_lines[start:end] = got
     diff = ""
@@ -187,7 +211,65 @@ def run_transcript_text(text: str, path: str = "<transcript>", session=None, *,
             [ln + "\n" for ln in lines], [ln + "\n" for ln in actual_lines],
             fromfile=path, tofile=f"{path} (actual)"))
     actual = "\n".join(actual_lines) + ("\n" if actual_lines else "")
-    return TranscriptResult(path, not failures, diff, len(blocks), failures, actual)
+    return TranscriptResult(path, not failures, diff, ran, failures, actual, steps=used)
+
+
+class _InterruptWatch:
+    """Note a Ctrl-C that the session turns into an ``interrupted`` error, and
+    pass it on to the handler it replaces (the command line's own watch, which
+    then exits 130), unlike :class:`braidlang.repl.InterruptWatch`."""
+
+    def __init__(self) -> None:
+        self.hit = False
+        self.old = None
+
+    def __enter__(self):
+        import signal
+
+        def handler(signum, frame):
+            self.hit = True
+            if callable(self.old) and self.old is not handler:
+                self.old(signum, frame)
+            signal.default_int_handler(signum, frame)
+
+        try:
+            self.old = signal.signal(signal.SIGINT, handler)
+        except ValueError:  # not in the main thread: no signals here
+            self.old = None
+        if self.old is signal.SIG_IGN:  # Ctrl-C is ignored here (a background job): keep it so
+            signal.signal(signal.SIGINT, signal.SIG_IGN)
+        return self
+
+    def __exit__(self, *exc):
+        import signal
+
+        if self.old is not None:
+            signal.signal(signal.SIGINT, self.old)
+        return False
+
+
+class TranscriptLimitError(ValueError):
+    """A transcript run by ``Test`` used up the caller's evaluation steps."""
+
+
+def _cap(session, deadline: float | None, max_steps: int | None, used: int,
+         final: bool = False) -> None:
+    """Give the next input what is left of the limits of the whole run; past
+    them, stop (``final``: after the last input, only check)."""
+    if deadline is not None:
+        import time
+
+        from .session import _Timeout
+        left = deadline - time.monotonic()
+        if left <= 0:
+            raise _Timeout()
+        if not final:
+            session.max_seconds = left
+    if max_steps is not None:
+        if used > max_steps or (used == max_steps and not final):
+            raise TranscriptLimitError(f"evaluation step limit exceeded ({max_steps} steps)")
+        if not final:
+            session.max_steps = max_steps - used
 
 
 def capture_session(path: str, **options):
@@ -200,17 +282,21 @@ def capture_session(path: str, **options):
     return session, capture
 
 
-def run_transcript(path: str, **session_options) -> TranscriptResult:
+def run_transcript(path: str, *, deadline: float | None = None, steps: int | None = None,
+                   **session_options) -> TranscriptResult:
     """Run the transcript in file ``path`` in a fresh session and compare outputs.
     Errors name the file and their line in it (``path:LINE:COLUMN: error:``).
 
     ``session_options`` go to :class:`~braidlang.session.Session` (e.g.
-    ``max_seconds=10``).
+    ``max_seconds=10``, a limit for each input); ``deadline`` and ``steps``
+    bound the whole transcript (:func:`run_transcript_text`'s ``deadline`` and
+    ``max_steps``).
     """
     with open(path, encoding="utf-8") as f:
         text = f.read()
     session, _ = capture_session(path, **session_options)
-    return run_transcript_text(text, path, session, file_positions=True)
+    return run_transcript_text(text, path, session, file_positions=True, deadline=deadline,
+                               max_steps=steps)
 
 
 def transcript_files(paths) -> list[str]:
@@ -233,12 +319,39 @@ def test_builtin(session, path: str) -> bool:
     """The ``Test("file.tst")`` builtin: run a transcript, print its diff, return whether it passed.
 
     The transcript runs in a fresh session with the caller's file access
-    setting; relative paths are taken from the caller's working directory.
+    setting and within what is left of the caller's limits (``max_steps``,
+    ``max_seconds``): its steps count as the caller's, and past either limit
+    ``Test`` stops with the caller's error instead of returning.  Relative
+    paths are taken from the caller's working directory.
     """
+    import signal
+    import time
+
     options = {}
     if getattr(session, "file_access", True) is False:
         options["file_access"] = False
-    result = run_transcript(path, **options)
+    interp = getattr(session, "interp", None)
+    deadline = getattr(interp, "deadline", None)
+    steps = None
+    if getattr(session, "max_steps", None) is not None and interp is not None:
+        steps = max(session.max_steps - interp.steps, 0)
+    # the inner session's own alarm replaces the caller's and cancels it on the
+    # way out: note the caller's, to set it again for the time that is left
+    alarm = 0.0
+    if deadline is not None and hasattr(signal, "getitimer"):
+        alarm = signal.getitimer(signal.ITIMER_REAL)[0]
+    started = time.monotonic()
+    try:
+        result = run_transcript(path, deadline=deadline, steps=steps, **options)
+    except TranscriptLimitError:  # name the caller's limit, not what was left of it
+        interp.steps = session.max_steps + 1
+        raise TranscriptLimitError(f"evaluation step limit exceeded ({session.max_steps} steps) "
+                                   f"in {path}") from None
+    finally:
+        if alarm > 0 and signal.getitimer(signal.ITIMER_REAL)[0] == 0:
+            signal.setitimer(signal.ITIMER_REAL, max(alarm - (time.monotonic() - started), 0.001))
+    if steps is not None:
+        interp.steps += result.steps
     if not result.passed:
         text = result.diff if result.diff.endswith("\n") else result.diff + "\n"
         write = getattr(session, "write", None)  # Session.write honours its `out`
@@ -251,5 +364,5 @@ def test_builtin(session, path: str) -> bool:
 
 test_builtin.__test__ = False  # pytest: not a test despite its name
 
-__all__ = ["Block", "Failure", "TranscriptResult", "parse_transcript", "run_transcript",
-           "run_transcript_text", "capture_session", "transcript_files", "test_builtin"]
+__all__ = ["Block", "Failure", "TranscriptResult", "TranscriptLimitError", "parse_transcript",
+           "run_transcript", "run_transcript_text", "capture_session", "transcript_files", "test_builtin"]
