@@ -23,7 +23,7 @@ from .errors import BraidlangError
 from .language import ast as A
 from .language.evaluator import Interpreter, LanguageError
 from .language.parser import is_complete as _is_complete, parse
-from .language.values import NO_VALUE, Builtin, Closure, from_python, to_python, view
+from .language.values import CONSTANTS, NO_VALUE, Builtin, Closure, from_python, to_python, view
 
 _NAME_RE = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 _DEF_RE = re.compile(r"^([A-Za-z_][A-Za-z0-9_]*)\s*:=", re.M)
@@ -365,6 +365,8 @@ class Session:
             return to_python(g[name])
         if name in self.interp.builtins:
             return self.interp.builtins[name]
+        if name in CONSTANTS:  # s["infinity"] is what the name means in a script
+            return to_python(CONSTANTS[name])
         if self._autoload(name, None) and name in g:
             return to_python(g[name])
         raise KeyError(name)
@@ -374,10 +376,16 @@ class Session:
             raise ValueError(f"{name!r} is not a braidlang name")
         if name in self.interp.builtins:
             raise ValueError(f"{name!r} is a builtin and cannot be assigned")
+        if name in CONSTANTS:  # as `infinity := 3;` in a script
+            raise ValueError(f"{name!r} is a constant and cannot be assigned")
+        owner = self.interp.stdlib_owner(name)
+        if owner is not None:  # as `Star := 4;` in a script
+            raise ValueError(f"{name!r} is a standard-library function ({owner}) and cannot be assigned")
         self.interp.globals[name] = from_python(value)
 
     def __contains__(self, name: str) -> bool:
-        return name in self.interp.globals or name in self.interp.builtins or name in self._stdlib()
+        return (name in self.interp.globals or name in self.interp.builtins or name in CONSTANTS
+                or name in self._stdlib())
 
     def __delitem__(self, name: str) -> None:
         del self.interp.globals[name]
@@ -387,6 +395,8 @@ class Session:
         fail, lists, dicts for records) and returns one (None: no value)."""
         if not _NAME_RE.match(name):
             raise ValueError(f"{name!r} is not a braidlang name")
+        if name in CONSTANTS:
+            raise ValueError(f"{name!r} is a constant and cannot be a builtin")
         self.interp.builtins[name] = Builtin(name, func, doc or (func.__doc__ or "").strip(),
                                              wants_interp=False, convert=True)
 
@@ -408,6 +418,9 @@ class Session:
         b = self.interp.builtins.get(name)
         if b is not None:
             return b.doc or f"{name}: a builtin function (no description)"
+        from .language.builtins import KEYWORD_HELP
+        if name in ("last", "last2", "last3"):  # bound to values, but ?last asks what they are
+            return KEYWORD_HELP["last"]
         if name in self._stdlib():
             doc = self._stdlib_docs.get(name)
             where = self._stdlib()[name].name
@@ -418,7 +431,6 @@ class Session:
             return f"{name} = {view(v)}\n(defined at {s.file}:{s.line}:{s.column})"
         if v is not None:
             return f"{name} = {view(v)}"
-        from .language.builtins import KEYWORD_HELP
         if name in KEYWORD_HELP:
             return KEYWORD_HELP[name]
         close = [n for n in self.names() if n.lower() == name.lower() or n.lower().startswith(name.lower())]

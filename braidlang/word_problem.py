@@ -3,10 +3,10 @@
 A braid group's presentation decides all three through its motions: a word is
 the identity exactly when the product of its generators' loops is
 null-homotopic (:func:`braidlang.homotopy.is_null_homotopic`, the RAAG
-procedure of MATH.md 6), and ``UD(G, n)`` and ``OD(G, n)`` are locally CAT(0)
-cube complexes (Abrams), so their fundamental groups are torsion-free: every
-element other than the identity has infinite order, and the group is finite
-only when it is trivial.
+procedure of MATH.md 6).  That procedure rests on ``B_n(G)`` and ``P_n(G)``
+being subgroups of a right-angled Artin group (Crisp-Wiest, Abrams), and
+right-angled Artin groups are torsion-free: every element other than the
+identity has infinite order, and the group is finite only when it is trivial.
 
 Any other finitely presented group (``FreeGroup(2) / [...]`` in the language,
 or a presentation read from GAP's text without motions) is Tietze-simplified
@@ -138,6 +138,7 @@ class _Simplified:
         self._table: _CosetTable | None = None
         self._invariants: list[int] | None = None
         self._basis: dict[int, list[Fraction]] | None = None
+        self._hermite: list[tuple[int, list[int]]] | None = None
 
     def image(self, letters: Sequence[int]) -> list[int]:
         """The word in the simplified generators, freely reduced."""
@@ -172,6 +173,32 @@ class _Simplified:
                     self._basis[piv] = [c / row[piv] for c in row]
         return any(self._reduce([Fraction(c) for c in v]))
 
+    def homology_order(self, letters: Sequence[int]) -> int | float:
+        """The order of the word's class in H_1 = Z^k / (relator rows):
+        1 when the word lies in the commutator subgroup, ``math.inf`` when
+        its class has infinite order.  A word whose class is not trivial is
+        not the identity, and the order of an element is a multiple of the
+        order of its class."""
+        v = [0] * self.k
+        for x in letters:
+            v[abs(x) - 1] += 1 if x > 0 else -1
+        if not any(v):
+            return 1
+        if self.infinite_in_homology(letters):
+            return math.inf
+        if self._hermite is None:
+            self._hermite = _hermite_rows(self.k, self.relators)
+        # v = sum c_i b_i over Q (b_i the echelon Z-basis of the relator
+        # lattice); d v is in the lattice exactly when every d c_i is an integer
+        w = [Fraction(c) for c in v]
+        d = 1
+        for piv, b in self._hermite:
+            if w[piv]:
+                c = w[piv] / b[piv]
+                d = d * c.denominator // math.gcd(d, c.denominator)
+                w = [x - c * y for x, y in zip(w, b)]
+        return d
+
     def _reduce(self, row: list) -> list:
         for piv, b in sorted(self._basis.items()):
             if row[piv]:
@@ -195,6 +222,38 @@ class _Simplified:
                                      "generators carry no motions")
             self._table = _CosetTable(self.k, self.relators, max_cosets, what, shown)
         return self._table
+
+
+def _hermite_rows(k: int, relators) -> list[tuple[int, list[int]]]:
+    """An echelon Z-basis of the lattice spanned by the relators' exponent
+    vectors: (pivot column, row) pairs, pivots increasing (integer row
+    operations only, so the rows span the same lattice)."""
+    rows = []
+    for r in relators:
+        row = [0] * k
+        for x in r:
+            row[abs(x) - 1] += 1 if x > 0 else -1
+        if any(row):
+            rows.append(row)
+    basis = []
+    col = 0
+    while rows and col < k:
+        with_col = [r for r in rows if r[col]]
+        rest = [r for r in rows if not r[col]]
+        while len(with_col) > 1:  # Euclid on the column
+            with_col.sort(key=lambda r: abs(r[col]))
+            a = with_col[0]
+            nxt = [a]
+            for r in with_col[1:]:
+                q = r[col] // a[col]
+                r = [x - q * y for x, y in zip(r, a)]
+                (nxt if r[col] else rest).append(r)
+            with_col = nxt
+        if with_col:
+            basis.append((col, with_col[0]))
+        rows = [r for r in rest if any(r)]
+        col += 1
+    return basis
 
 
 def _simplified(P: Presentation) -> _Simplified:
@@ -232,6 +291,10 @@ def is_trivial(P: Presentation, max_cosets: int = MAX_COSETS) -> bool:
     >>> is_trivial(Presentation(["a", "b"], [[1, 2], [1, 2, 2]]))
     True
     """
+    if not has_motions(P) and P.num_generators:
+        S = _simplified(P)
+        if S.k and S.invariants():
+            return False  # a non-trivial abelianization: Z/2 * Z/2 is infinite, but not trivial
     return size(P, max_cosets) == 1
 
 
@@ -268,8 +331,18 @@ def _cyclically_reduced(w: Sequence[int]) -> tuple[int, ...]:
 
 
 def _is_rotation_of_relator(c: tuple[int, ...], rels: set[tuple[int, ...]]) -> bool:
+    """Whether the cyclically reduced word c is a cyclic rotation of a power
+    of a relator or of its inverse (so a conjugate of that power, trivial)."""
     inv = tuple(-x for x in reversed(c))
-    return any(w[i:] + w[:i] in rels for w in (c, inv) for i in range(len(w)))
+    if any(w[i:] + w[:i] in rels for w in (c, inv) for i in range(len(w))):
+        return True
+    for r in rels:  # c = r'^j for a rotation r' of r (b^6 with the relator b^3)
+        n = len(r)
+        if n and len(c) % n == 0 and len(c) > n:
+            j = len(c) // n
+            if any(w[i:] + w[:i] == r * j for w in (c, inv) for i in range(n)):
+                return True
+    return False
 
 
 def words_equal(P: Presentation, a, b, max_cosets: int = MAX_COSETS) -> bool:
@@ -290,8 +363,8 @@ def words_equal(P: Presentation, a, b, max_cosets: int = MAX_COSETS) -> bool:
     w = S.image(quotient)
     if not w:
         return True
-    if S.is_free or S.infinite_in_homology(w):
-        return False  # a nontrivial reduced word of a free group, or of infinite order
+    if S.is_free or S.homology_order(w) != 1:
+        return False  # a nontrivial reduced word of a free group, or not 1 in H_1
     if _is_rotation_of_relator(_cyclically_reduced(w), set(S.relators)):
         return True  # a conjugate of a relator or of its inverse
     return S.table(max_cosets, "whether these words are equal").act(0, w) == 0
@@ -312,8 +385,16 @@ def element_order(P: Presentation, w, max_cosets: int = MAX_COSETS) -> int | flo
     letters = S.image(letters)
     if not letters:
         return 1
-    if S.is_free or S.infinite_in_homology(letters):
+    if S.is_free:
         return math.inf  # free groups are torsion-free
+    d = S.homology_order(letters)
+    if d == math.inf:
+        return math.inf
+    # the order is a multiple of d: it is d when w^d is freely trivial or a
+    # conjugate of a relator (a^2 in Z/2 * Z/3, with no finite coset table)
+    power = free_reduce(tuple(letters) * d)
+    if not power or _is_rotation_of_relator(_cyclically_reduced(power), set(S.relators)):
+        return d
     t = S.table(max_cosets, "the order of the element")
     # the action is regular, so w's order is the length of the orbit of 1
     c, k = t.act(0, letters), 1

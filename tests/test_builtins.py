@@ -310,10 +310,11 @@ def test_free_groups_and_words():
     assert s.run("a * b = b * a;") is False                 # a free group: reduced words differ
     assert s.run("a * a^-1 = b^0;") is True
     with pytest.raises(BraidlangError) as e:
-        # [x, y]^2 = 1 holds in Z^2, but no procedure of braidlang's sees it
-        s.run("G := F / [Comm(a, b)];; x := G.1;; y := G.2;; Comm(x, y)^2 = One(G);")
+        # [x^2, y] = 1 holds in Z^2, but no procedure of braidlang's sees it
+        s.run("G := F / [Comm(a, b)];; x := G.1;; y := G.2;; Comm(x^2, y) = One(G);")
     assert s.run("x = y;") is False  # their difference has infinite order in H_1
     assert s.run("Comm(x, y)^y = One(G);") is True  # a conjugate of the relator
+    assert s.run("Comm(x, y)^2 = One(G);") is True  # a power of the relator
     assert "cannot decide whether these words are equal" in e.value.message
     assert s.run("LettersOfWord(a^-2 * b);") == [-1, -1, 2]
     assert s.run("G := F / [a^2, b^3];; AbelianInvariants(G);") == [2, 3]
@@ -612,8 +613,8 @@ def test_draw_argument_orders_and_options(tmp_path):
     s.run(f'Draw(T, ["1", "2"], "{tmp_path / "c.svg"}", rec(edge_labels := true));')
     s.run(f'Draw(T, "{tmp_path / "d.svg"}", rec(title := "three arms"));')
     G = s["T"]
-    assert (tmp_path / "a.svg").read_text() == (tmp_path / "b.svg").read_text() == draw(G, None, ["1", "2"])
-    assert (tmp_path / "c.svg").read_text() == draw(G, None, ["1", "2"], edge_labels=True)
+    assert (tmp_path / "a.svg").read_text() == (tmp_path / "b.svg").read_text() == draw(G, None, ["1", "2"], edge_base=1)
+    assert (tmp_path / "c.svg").read_text() == draw(G, None, ["1", "2"], edge_labels=True, edge_base=1)
     assert (tmp_path / "c.svg").read_text() != (tmp_path / "a.svg").read_text()
     assert "three arms" in (tmp_path / "d.svg").read_text()
     for src, msg in [(f'Draw(T, "{tmp_path / "e.svg"}", rec(colour := 1));',

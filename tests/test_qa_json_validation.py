@@ -332,5 +332,5 @@ def test_word_on_an_imported_group_in_the_language(tmp_path):
     assert "BraidGroup in the language" in e.value.message
     # a group that never had motions has nothing to rebuild from
     s.run(f'Export(FreeGroup(1), "{tmp_path / "f.json"}");')
-    with pytest.raises(BraidlangError, match="has no rewriter"):
+    with pytest.raises(BraidlangError, match="it is no braid group"):
         s.run(f'Word(Import("{tmp_path / "f.json"}"), PlanMotion(Triod(), ["1"], ["1"]));')

@@ -202,9 +202,7 @@ def test_language_tables_say_what_help_says():
         name = re.match(r"[A-Za-z_]+", sig).group(0)
         if norm(desc) not in norm(s.help(name)):
             stale.append(name)
-    # IsLightPlanar's ?help says the paper only conjectures what cor:2pointGroups
-    # proves; the table states the corollary (see the QA report)
-    assert [n for n in stale if n != "IsLightPlanar"] == []
+    assert stale == []
 
 
 # ------------------------------------------------------------- edge lists

@@ -70,8 +70,9 @@ def test_free_groups_and_infinite_abelianization():
     assert size(Z2) == math.inf
     assert words_equal(Z2, [1], [1])  # the same letters need no table
     assert words_equal(Z2, [1, 2], [2, 1])  # the relator itself
+    assert words_equal(Z2, [1, 2, -1, -2] * 2, [])  # a power of the relator
     with pytest.raises(UndecidedError, match="free part"):
-        words_equal(Z2, [1, 2, -1, -2, 1, 2, -1, -2], [])  # true, but not seen
+        words_equal(Z2, [-1, -1, -2, 1, 1, 2], [])  # [a^2, b] = 1 is true, but not seen
 
 
 def test_groups_decided_after_simplification():
@@ -87,6 +88,19 @@ def test_groups_decided_after_simplification():
     # Z/2 x Z/3 = Z/6 is abelian, S_3 is not
     assert Presentation(["a", "b"], [[1, 1], [2, 2, 2], [1, 2, -1, -2]]).is_abelian()
     assert not S3.is_abelian()
+
+
+def test_torsion_in_homology_decides():
+    # Z/2 * Z/2 and Z/2 * Z/3 are infinite, so no coset table; H_1 over the
+    # integers still tells elements apart and gives orders
+    D = Presentation(["a", "b"], [[1, 1], [2, 2]])
+    assert not is_trivial(D) and not words_equal(D, [1], [])
+    assert element_order(D, [1]) == 2 and element_order(D, [2, 2, 2]) == 2
+    M = Presentation(["a", "b"], [[1, 1], [2, 2, 2]])
+    assert element_order(M, [2]) == 3 and element_order(M, [-2, 1, 2]) == 2
+    assert words_equal(M, [2] * 6, [])  # b^6 is a power of b^3
+    with pytest.raises(UndecidedError, match="gave up"):
+        element_order(M, [1, 2], max_cosets=200)  # infinite in PSL(2, Z), not seen
 
 
 def test_trivial_group_recognised():

@@ -32,8 +32,12 @@ KEYWORD_HELP = {
     "while": "while cond do ... od;",
     "repeat": "repeat ... until cond;",
     "rec": "rec( a := 1, b := 2 ) is a record; r.a reads a component, r.a := 3 sets one.",
-    "last": "last, last2, last3: the values of the last three statements shown in the REPL.",
+    "last": "last, last2, last3: the values of the last three statements that had a value, "
+            "shown or not (as in GAP: x := 6;; sets last to 6).",
     "quit": "quit; leaves the REPL (in a file: stops reading it).",
     "infinity": "infinity\n\nWhat Size and Order give for an infinite group or an element of "
-                "infinite order. It is larger than every number and cannot be assigned.",
+                "infinite order. It is larger than every number and cannot be assigned. As in "
+                "GAP, -infinity is smaller than every number, and adding or subtracting a "
+                "number leaves either unchanged (infinity + 1 = infinity; infinity - infinity "
+                "is an error).",
 }

@@ -168,12 +168,19 @@ def _displaystring(interp, x):
 
 
 @builtin("String")
-def _string(interp, x):
-    """String(obj)
+def _string(interp, x, width=None):
+    """String(obj) or String(obj, width)
 
     The object as a string: String(12) = "12", String([1, 2]) = "[ 1, 2 ]",
-    a string stays as it is."""
-    return print_string(x)
+    a string stays as it is.  With a width (GAP's way of lining up tables),
+    padded with blanks to at least |width| characters: on the left (right
+    aligned) for width > 0, on the right for width < 0: String(7, 3) = "  7",
+    String("ab", -4) = "ab  "."""
+    text = print_string(x)
+    if width is None:
+        return text
+    w = want_int(width, "the width")
+    return text.rjust(w) if w >= 0 else text.ljust(-w)
 
 
 @builtin("PrintString")
@@ -231,17 +238,20 @@ def _list(interp, L, f=None):
     """List(L) or List(L, f)
 
     A new list with the elements of L (a list, range, string or record's
-    component names), or with f applied to each: List([1..4], x -> x^2)."""
+    component names), or with f applied to each: List([1..4], x -> x^2).
+    As in GAP, a hole of L stays a hole: List([1,, 3], x -> x^2) = [ 1,, 9 ]."""
     if isinstance(L, Record):
         items = list(L.keys())
     elif type(L).__name__ == "Graph":
         items = list(L.vertices)
+    elif isinstance(L, list):
+        items = list(L)  # with its holes, at their positions
     else:
         items = want_list(L, "List's first argument")
     if f is None:
         return items
     want_func(f, "List's second argument")
-    return [interp.call(f, x) for x in items]
+    return [x if x is HOLE else interp.call(f, x) for x in items]
 
 
 @builtin("Filtered")
@@ -300,11 +310,25 @@ def _forany(interp, L, f):
     return any(want_bool(interp, f, x) for x in want_list(L, "ForAny's first argument"))
 
 
-def _fold(interp, L, f, unit, op):
+def _fold(interp, L, rest, unit, op, name):
+    """Sum / Product of L, as GAP's: ``(L[, f][, init])``; with init the
+    result is init combined with the elements (init alone for an empty
+    list), so Product([], One(B)) is the identity word, not the number 1."""
+    if len(rest) > 2:
+        raise LanguageError(f"wrong number of arguments ({1 + len(rest)}); usage: "
+                            f"{name}(L), {name}(L, f), {name}(L, init) or {name}(L, f, init)")
+    f, init = None, None
+    if rest and isinstance(rest[0], (Closure, Builtin)):
+        f, rest = rest[0], rest[1:]
+    elif len(rest) == 2:
+        want_func(rest[0], "the second argument")
+    if rest:
+        init = rest[0]
     items = want_list(L, "the first argument")
     if f is not None:
-        want_func(f, "the second argument")
         items = [interp.call(f, x) for x in items]
+    if init is not None:
+        items = [init] + items
     if not items:
         return unit
     acc = items[0]
@@ -315,20 +339,23 @@ def _fold(interp, L, f, unit, op):
 
 
 @builtin("Sum")
-def _sum(interp, L, f=None):
-    """Sum(L) or Sum(L, f)
+def _sum(interp, L, *rest):
+    """Sum(L), Sum(L, f), Sum(L, init) or Sum(L, f, init)
 
-    The sum of the elements of L (of f applied to them); 0 for an empty list."""
-    return _fold(interp, L, f, 0, "+")
+    The sum of the elements of L (of f applied to them); 0 for an empty list.
+    With init (as in GAP), init plus that sum: init for an empty list."""
+    return _fold(interp, L, rest, 0, "+", "Sum")
 
 
 @builtin("Product")
-def _product(interp, L, f=None):
-    """Product(L) or Product(L, f)
+def _product(interp, L, *rest):
+    """Product(L), Product(L, f), Product(L, init) or Product(L, f, init)
 
     The product of the elements of L (of f applied to them); 1 for an empty
-    list.  Works for numbers, words of a group and composable motions."""
-    return _fold(interp, L, f, 1, "*")
+    list.  Works for numbers, words of a group and composable motions.  With
+    init (as in GAP), init times that product, so Product(L, One(B)) is a
+    word even when L is empty: Product([], One(B)) = One(B)."""
+    return _fold(interp, L, rest, 1, "*", "Product")
 
 
 @builtin("Concatenation")
@@ -347,8 +374,8 @@ def _concatenation(interp, *args):
     if args and all(isinstance(a, str) for a in args):
         return "".join(args)
     out: list = []
-    for i, a in enumerate(args):
-        out.extend(want_list(a, f"argument {i + 1}"))
+    for i, a in enumerate(args):  # holes stay at their places, as in GAP
+        out.extend(a if isinstance(a, list) else want_list(a, f"argument {i + 1}"))
     return out
 
 
@@ -526,8 +553,9 @@ def _positionproperty(interp, L, f):
 
     The first position of an element of L for which f is true, or fail."""
     want_func(f)
-    for i, x in enumerate(want_list(L)):
-        if want_bool(interp, f, x):
+    # positions count the holes: enumerate the list itself, not want_list's copy
+    for i, x in enumerate(L if isinstance(L, list) else want_list(L)):
+        if x is not HOLE and want_bool(interp, f, x):
             return i + 1
     return Fail
 
@@ -537,7 +565,8 @@ def _positions(interp, L, x):
     """Positions(L, x)
 
     All positions where L has x."""
-    return [i + 1 for i, y in enumerate(want_list(L)) if interp.equal(x, y)]
+    items = L if isinstance(L, list) else want_list(L)  # positions count the holes
+    return [i + 1 for i, y in enumerate(items) if y is not HOLE and interp.equal(x, y)]
 
 
 @builtin("Add")
@@ -562,7 +591,8 @@ def _append(interp, L, L2):
 
     Appends the elements of L2 to the list L; returns nothing."""
     L = want_mutable_list(L, "Append's first argument")
-    L.extend(want_list(L2, "Append's second argument"))
+    # a list's holes come along at their places, as in GAP (no list ends in one)
+    L.extend(list(L2) if isinstance(L2, list) else want_list(L2, "Append's second argument"))
     return NO_VALUE
 
 
@@ -982,25 +1012,26 @@ def _join(interp, L, sep=","):
 
 
 @builtin("SplitString")
-def _split(interp, s, seps=" ", drop=""):
-    """SplitString(s, seps) or SplitString(s, seps, drop)
+def _split(interp, s, seps=" ", wspace=""):
+    """SplitString(s, seps) or SplitString(s, seps, wspace)
 
-    Splits the string s at every character of seps, dropping characters of drop
-    at the ends of the pieces (GAP style)."""
-    s, seps, drop = want_str(s), want_str(seps), want_str(drop)
-    out, cur = [], []
-    for c in s:
-        if c in seps:
-            out.append("".join(cur))
-            cur = []
-        elif c in drop and not cur:
-            continue
-        else:
-            cur.append(c)
-    out.append("".join(cur))
-    if drop:
-        out = [p.strip(drop) for p in out]
-        out = [p for p in out if p]
+    Splits the string s at every character of seps and of wspace, as GAP
+    does: a run of wspace characters (white space) separates like one and
+    makes no empty pieces, and a separator at the end of s makes no empty
+    last piece.  SplitString("a;b;;c;", ";") = [ "a", "b", "", "c" ],
+    SplitString("/home//user/", "", "/") = [ "home", "user" ]."""
+    s, seps, wspace = want_str(s), want_str(seps), want_str(wspace)
+    out, start = [], 0
+    for i, c in enumerate(s):
+        if c in wspace:  # GAP: a character in both is white space
+            if start < i:
+                out.append(s[start:i])
+            start = i + 1
+        elif c in seps:
+            out.append(s[start:i])
+            start = i + 1
+    if start < len(s):  # a trailing separator makes no empty string
+        out.append(s[start:])
     return out
 
 
@@ -1136,7 +1167,23 @@ def _test(interp, path, *opts):
         from .. import transcript
     except ImportError:
         raise LanguageError("transcripts need braidlang.transcript, which is not available") from None
-    return bool(transcript.test_builtin(interp.session, want_str(path, "Test's argument")))
+    path = want_str(path, "Test's argument")
+    if not Path(path).expanduser().is_file():
+        # found as Read finds files: next to the file being read, on the search path
+        found = interp.session._resolve(path)
+        if not found.is_file():
+            raise LanguageError(f"cannot read {path!r}: no such file")
+        path = str(found)
+    try:
+        lines = Path(path).expanduser().read_text(encoding="utf-8").splitlines()
+    except (OSError, UnicodeDecodeError) as e:
+        raise LanguageError(f"cannot read {path!r}: {getattr(e, 'strerror', None) or e}") from None
+    mark = transcript.PROMPT_MARK
+    if not any(ln.startswith(mark) for ln in lines) and any(ln.startswith("gap>") for ln in lines):
+        # GAP's own .tst files: all their lines would be comments, and pass
+        raise LanguageError(f"{path!r} has no '{mark} ' input lines, only GAP's 'gap> ' prompts: "
+                            f"write '{mark} ' for the inputs of a braidlang transcript")
+    return bool(transcript.test_builtin(interp.session, path))
 
 
 @builtin("RandomSource")
@@ -1459,10 +1506,12 @@ def _positionsublist(interp, L, sub, start=0):
     if isinstance(L, str) and isinstance(sub, str):
         i = L.find(sub, max(start, 0))
         return Fail if i < 0 else i + 1
-    items, part = want_list(L, "PositionSublist's first argument"), \
-        want_list(sub, "PositionSublist's second argument")
+    # positions count L's holes (a hole matches nothing)
+    items = L if isinstance(L, list) else want_list(L, "PositionSublist's first argument")
+    part = want_list(sub, "PositionSublist's second argument")
     for i in range(max(start, 0), len(items) - len(part) + 1):
-        if all(interp.equal(items[i + j], y) for j, y in enumerate(part)):
+        if all(items[i + j] is not HOLE and interp.equal(items[i + j], y)
+               for j, y in enumerate(part)):
             return i + 1
     return Fail
 

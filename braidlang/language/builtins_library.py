@@ -18,6 +18,7 @@ there yet only fails when it is used.
 from __future__ import annotations
 
 import json
+from contextlib import contextmanager
 from typing import Any
 
 from ..english import listing
@@ -135,11 +136,13 @@ def one_based(text: str) -> str:
 
     >>> one_based("two robots swap at v using edges 2, 1, 0; edge 4 (a - b)")
     'two robots swap at v using edges 3, 2, 1; edge 5 (a - b)'
+    >>> one_based("no edge joins them: edges [0, 1] of the motion")
+    'no edge joins them: edges [1, 2] of the motion'
     """
     global _EDGE_NUMBERS
     import re
     if _EDGE_NUMBERS is None:
-        _EDGE_NUMBERS = re.compile(r"\b(edges?) (\d+(?:(?:, | and |, and )\d+)*)")
+        _EDGE_NUMBERS = re.compile(r"\b(edges?) (\[?\d+(?:(?:, | and |, and )\d+)*\]?)")
 
     def shift(m):
         nums = re.sub(r"\d+", lambda d: str(int(d.group()) + 1), m.group(2))
@@ -759,7 +762,11 @@ def _isnull(interp, m):
     from ..homotopy import is_null_homotopic
     m = want_motion(m)
     if not m.is_loop:
-        raise LanguageError("IsNullHomotopic needs a loop (a motion that ends where it starts)")
+        # (the call adds "IsNullHomotopic: " in front: say what is wrong with m)
+        from ..english import configuration
+        raise LanguageError(f"the motion goes from {configuration(m.start)} to "
+                            f"{configuration(m.end)}, and IsNullHomotopic needs a loop "
+                            f"(a motion that ends where it starts); AreHomotopic compares motions")
     return bool(is_null_homotopic(m))
 
 
@@ -1036,6 +1043,11 @@ def _word(interp, B, m):
     generators of B."""
     B = want_presentation(B)
     m = want_motion(m, "the second argument")
+    if B.rewriter is None and (B.graph is None or any(g.motion is None for g in B.generators)):
+        # the library's "no rewriter" means nothing to a script: say what the group is
+        raise LanguageError("this group cannot write loops as words: it is no braid group "
+                            "(its generators carry no motions), e.g. FreeGroup(n) / [...] or "
+                            "B / [...] by a loop that is not null-homotopic")
     w = B.rewrite(m)
     return gw(B, w.letters)
 
@@ -1301,9 +1313,10 @@ def _islightplanar(interp, G):
     """IsLightPlanar(G)
 
     true if G is light planar in the sense of the paper: connected, planar,
-    and every cycle C has an edge h such that no cycle of G - Nbhd(h) meets C.
-    The paper conjectures that then B_2(G) has a presentation whose relators
-    are all commutators (compare FindCommutatorPresentation)."""
+    and every cycle C has an edge h such that no cycle of G - Nbhd(h) meets C;
+    then B_2(G) has a presentation whose relators are all commutators of
+    motions along disjoint cycles (the paper's cor:2pointGroups).  The paper
+    conjectures the converse (ConjectureTable, FindCommutatorPresentation)."""
     from ..light_planar import is_light_planar
     return bool(is_light_planar(want_graph(G)))
 
@@ -1418,11 +1431,18 @@ def _draw(interp, x, *args):
     if path is None:
         raise LanguageError("Draw needs a file name (\"picture.svg\" or \"picture.png\")")
     from ..draw import draw
+    with _writing(path):
+        draw(G, interp.session._resolve_out(path), cfg, edge_base=1, **kw)
+    return NO_VALUE
+
+
+@contextmanager
+def _writing(path: str):
+    """An OSError while a picture is written, as a language error naming the file."""
     try:
-        draw(G, interp.session._resolve_out(path), cfg, **kw)
+        yield
     except OSError as e:
         raise LanguageError(f"cannot write {path!r}: {e.strerror or e}") from None
-    return NO_VALUE
 
 
 @builtin("Animate")
@@ -1434,10 +1454,12 @@ def _animate(interp, m, path):
     from .. import animate
     path = want_str(path, "the file name")
     out = interp.session._resolve_out(path)
-    if path.lower().endswith(".gif"):
-        animate.gif(want_motion(m), out)
-    else:
-        animate.animate(want_motion(m), out)
+    m = want_motion(m)
+    with _writing(path):  # edges numbered as the language numbers them
+        if path.lower().endswith(".gif"):
+            animate.gif(m, out, edge_base=1)
+        else:
+            animate.animate(m, out, edge_base=1)
     return NO_VALUE
 
 
@@ -1448,5 +1470,8 @@ def _sheet(interp, B, path):
     One picture per generator of the braid group B, showing its motion.  Needs file access."""
     interp.session._check_file_access("GeneratorSheet")
     from .. import animate
-    animate.generator_sheet(want_presentation(B), interp.session._resolve_out(want_str(path, "the file name")))
+    B = want_presentation(B)
+    path = want_str(path, "the file name")
+    with _writing(path):
+        animate.generator_sheet(B, interp.session._resolve_out(path), edge_base=1)
     return NO_VALUE

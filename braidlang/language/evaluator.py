@@ -28,7 +28,7 @@ from typing import Any
 from ..errors import BraidlangError
 from . import ast as A
 from .values import (CONSTANTS, Builtin, Closure, Fail, GroupWord, HOLE, NO_VALUE, Range, Record,
-                     equal, less, type_name, view)
+                     equal, is_infinity, less, type_name, view)
 
 MAX_DEPTH = 2000          # braidlang call depth (GAP's recursion trap is similar)
 MAX_INT_BITS = 1 << 24    # refuse integers above ~16 million bits (a typo, not a computation)
@@ -92,6 +92,7 @@ class Interpreter:
         self.interrupted = False
         self.quit_requested = False
         self.current: A.Node | None = None
+        self._stdlib_index: dict | None = None  # the session's stdlib names (read once)
         self._ev = {
             A.Int: self.ev_const, A.Str: self.ev_const, A.Bool: self.ev_const,
             A.FailLit: self.ev_fail, A.Name: self.ev_name, A.ListExpr: self.ev_list,
@@ -271,7 +272,31 @@ class Interpreter:
             raise self.error(node, f"'{name}' is a builtin function and cannot be assigned; choose another name")
         if name in CONSTANTS:
             raise self.error(node, f"'{name}' is a constant and cannot be assigned; choose another name")
+        idx = self._stdlib_index
+        owner = self.stdlib_owner(name) if idx is None or name in idx else None
+        if owner is not None:
+            # as GAP's read-only library globals: the stdlib's own calls
+            # (Triod() calls Star) must not meet the user's value, and loading
+            # the stdlib later must not overwrite it
+            raise self.error(node, f"'{name}' is a standard-library function ({owner}) and cannot "
+                                   f"be assigned; choose another name")
         self.globals[name] = v
+
+    def stdlib_owner(self, name: str) -> str | None:
+        """The stdlib file (its name) defining ``name`` when a user's
+        assignment would replace it, or None (not a stdlib name, or the
+        assignment is that file's own definition while it loads)."""
+        index = self._stdlib_index
+        if index is None:
+            stdlib = getattr(self.session, "_stdlib", None)
+            index = self._stdlib_index = stdlib() if stdlib is not None else {}
+        f = index.get(name)
+        if f is None:
+            return None
+        reading = getattr(self.session, "_reading", None)
+        if reading and reading[-1] == str(f):
+            return None
+        return f.name
 
     def _list_target(self, node, obj):
         if isinstance(obj, Range):
@@ -873,7 +898,21 @@ class Interpreter:
             return quotient(a, b)
         if op in ("+", "-", "*") and (isinstance(a, (list, Range)) or isinstance(b, (list, Range))):
             return self.list_arith(op, a, b, node)
+        if op in ("+", "-") and (is_infinity(a) or is_infinity(b)) and \
+                (na or is_infinity(a)) and (nb or is_infinity(b)):
+            return self.infinity_sum(op, a, b, node)
         raise self.error(node, f"operation '{op}' is not defined for {type_name(a)} and {type_name(b)}")
+
+    def infinity_sum(self, op: str, a, b, node):
+        """GAP's sums with infinity and -infinity (its top and bottom elements):
+        a number added or subtracted changes neither; infinity - infinity and
+        infinity + (-infinity) have no value."""
+        if op == "-":
+            b = -b
+        if is_infinity(a) and is_infinity(b) and a is not b:
+            raise self.error(node, f"operation '{op}' is not defined for {type_name(a)} and "
+                                   f"{type_name(b if op == '+' else -b)} (infinity - infinity has no value)")
+        return a if is_infinity(a) else b
 
     def list_arith(self, op, a, b, node):
         if self.max_steps is not None:
@@ -912,14 +951,14 @@ class Interpreter:
 
     def ev_unary(self, node: A.UnaryOp):
         v = self.value(node.operand)
-        if _is_num(v):
+        if _is_num(v) or is_infinity(v):  # -infinity as in GAP
             return -v if node.op == "-" else v
         if isinstance(v, (list, Range)):
             return [self.ev_unary_value(node, x) for x in v]
         raise self.error(node, f"unary '{node.op}' is not defined for {type_name(v)}")
 
     def ev_unary_value(self, node, v):
-        if _is_num(v):
+        if _is_num(v) or is_infinity(v):
             return -v if node.op == "-" else v
         raise self.error(node, f"unary '{node.op}' is not defined for {type_name(v)}")
 
@@ -1181,6 +1220,10 @@ class Interpreter:
             raise self.error(node, f"{f.name}: {e}") from None
         except Exception as e:
             msg = str(e) or type(e).__name__
+            if type(e).__module__.startswith("braidlang."):
+                # the library numbers edges from 0, the language from 1
+                from .builtins_library import one_based
+                msg = one_based(msg)
             raise self.error(node, f"{f.name}: {msg}") from None
         except BaseException as e:  # Ctrl-C, the time limit (stopped in library code); SystemExit passes
             err = self.stop_error(e, node, walk=False)
@@ -1248,6 +1291,12 @@ class Interpreter:
                 f = f.parent
             if a.id in self.builtins:
                 raise self.error(a, f"'{a.id}' is a builtin function and cannot be unbound")
+            if a.id in CONSTANTS:
+                raise self.error(a, f"'{a.id}' is a constant and cannot be unbound")
+            owner = self.stdlib_owner(a.id)
+            if owner is not None:  # the stdlib's own calls need it (Triod() calls Star)
+                raise self.error(a, f"'{a.id}' is a standard-library function ({owner}) and "
+                                    f"cannot be unbound")
             self.globals.pop(a.id, None)
             return NO_VALUE
         if isinstance(a, A.Index):

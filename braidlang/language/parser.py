@@ -710,6 +710,8 @@ _CHAR_HINTS = {"!": "write <> for 'not equal' and 'not' for negation",
 
 
 _COMPARISONS = {"=", "<>", "<", "<=", ">", ">=", "in"}
+# the text just before a token ends in the word 'local'
+_LOCAL_BEFORE = re.compile(r"(?<![A-Za-z0-9_])local\s*$")
 # the text just before a token ends in a decimal: "1.5" (then 'e3'), "2." (then ';')
 _DECIMAL_BEFORE = re.compile(r"(?<![A-Za-z0-9_.])[0-9]*\.[0-9]*$")
 
@@ -723,6 +725,10 @@ def _hint(source: str, tok: Token, expected: set[str] = frozenset()) -> str:
         return "write = to compare and := to assign"
     if tok.value == "^":
         return "'^' is not associative, as in GAP: write (a^b)^c or a^(b^c)"
+    if _LOCAL_BEFORE.search(source, 0, pos):
+        # 'local' where no function header is just before it: read as a name
+        return "'local' declares a function's local variables: it must come first in the " \
+               "body, right after function(...), as in GAP"
     if tok.type == "COMMA" and source[:pos].rstrip().endswith((",", "[")) \
             and _innermost_bracket(source, pos) == "[":
         # GAP's [1,,3]: this grammar has no empty list entries

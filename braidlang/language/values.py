@@ -40,29 +40,61 @@ Fail = _FailType()
 class _InfinityType:
     """GAP's ``infinity``: what Size and Order give for an infinite group or
     an element of infinite order; larger than every number, equal only to
-    itself."""
-    __slots__ = ()
+    itself.  As in GAP, ``-infinity`` is its negative (smaller than every
+    number), and adding or subtracting a number leaves either unchanged.
+
+    >>> Infinity > 10**100, NegInfinity < -10**100, NegInfinity < Infinity
+    (True, True, True)
+    """
+    __slots__ = ("_sign",)
+
+    def __init__(self, sign: int = 1):
+        self._sign = sign
 
     def __repr__(self) -> str:
-        return "infinity"
+        return "infinity" if self._sign > 0 else "-infinity"
 
     def __reduce__(self):
-        return "Infinity"
+        return "Infinity" if self._sign > 0 else "NegInfinity"
+
+    def __neg__(self) -> "_InfinityType":
+        return NegInfinity if self._sign > 0 else Infinity
+
+    def _key(self, other):
+        """(self's rank, other's rank) on the line -inf < numbers < inf, or
+        None when other is no number."""
+        if isinstance(other, _InfinityType):
+            return self._sign, other._sign
+        if isinstance(other, (int, Fraction)) and not isinstance(other, bool):
+            return self._sign, 0
+        return None
 
     def __lt__(self, other) -> bool:
-        if isinstance(other, (int, Fraction, _InfinityType)) and not isinstance(other, bool):
-            return False
-        return NotImplemented
+        k = self._key(other)
+        return NotImplemented if k is None else k[0] < k[1]
 
     def __gt__(self, other) -> bool:
-        if isinstance(other, (int, Fraction)) and not isinstance(other, bool):
-            return True
-        if isinstance(other, _InfinityType):
-            return False
-        return NotImplemented
+        k = self._key(other)
+        return NotImplemented if k is None else k[0] > k[1]
+
+    def __le__(self, other) -> bool:
+        k = self._key(other)
+        return NotImplemented if k is None else k[0] <= k[1]
+
+    def __ge__(self, other) -> bool:
+        k = self._key(other)
+        return NotImplemented if k is None else k[0] >= k[1]
 
 
-Infinity = _InfinityType()
+Infinity = _InfinityType(1)
+NegInfinity = _InfinityType(-1)
+
+
+def is_infinity(v: Any) -> bool:
+    """Whether v is ``infinity`` or ``-infinity``."""
+    return isinstance(v, _InfinityType)
+
+
 # names bound to a value that cannot be assigned (GAP's read-only globals)
 CONSTANTS: dict[str, Any] = {"infinity": Infinity}
 
@@ -207,6 +239,10 @@ class RandomSource:
         return f"<random source with seed {view(self.seed)}>"
 
 
+# the longest word a power may make (10^7 letters: 80 MB of Python ints)
+MAX_WORD_LETTERS = 10 ** 7
+
+
 class GroupWord:
     """A word in the generators of a presented group (letters ``+-(i+1)`` for
     generator i), remembering its group so it can be turned into a motion and
@@ -243,8 +279,27 @@ class GroupWord:
         return GroupWord(tuple(-x for x in reversed(self.letters)), self.group, self.names)
 
     def __pow__(self, k: int) -> "GroupWord":
-        base = self if k >= 0 else self.inverse()
-        return GroupWord(free_reduce(base.letters * abs(k)), self.group, self.names)
+        """w^k, freely reduced, built from w = u c u^-1 (c cyclically
+        reduced) as u c^k u^-1 without the k full copies of w: (a*b*a^-1)^(10^9)
+        has 10^9 + 2 letters, and a power longer than MAX_WORD_LETTERS is
+        refused instead of exhausting the memory.
+
+        >>> GroupWord((1, 2, -1), None, ["a", "b"]) ** 3
+        a*b^3*a^-1
+        """
+        base = free_reduce(self.letters if k >= 0 else self.inverse().letters)
+        n = abs(k)
+        i = 0
+        while 2 * i + 1 < len(base) and base[i] == -base[-1 - i]:
+            i += 1
+        u, c = base[:i], base[i:len(base) - i]
+        if n == 0 or not c:
+            return GroupWord((), self.group, self.names)
+        size = 2 * i + len(c) * n
+        if size > MAX_WORD_LETTERS:
+            raise ValueError(f"the power would be a word of {size} letters; words are kept letter "
+                             f"by letter, at most {MAX_WORD_LETTERS} of them")
+        return GroupWord(u + c * n + tuple(-x for x in reversed(u)), self.group, self.names)
 
     def __repr__(self) -> str:
         return view(self)
@@ -305,6 +360,8 @@ def type_name(v: Any) -> str:
         return "fail"
     if v is Infinity:
         return "infinity"
+    if v is NegInfinity:
+        return "-infinity"
     if isinstance(v, Range):
         return "a range"
     if isinstance(v, list):
@@ -318,8 +375,11 @@ def type_name(v: Any) -> str:
     if v is NO_VALUE:
         return "no value"
     n = type(v).__name__
+    # a library Word (from Python: Session.run gives one for a word) knows
+    # no group, so it is not "a word" of the language
     return {"Graph": "a graph", "Motion": "a motion", "Presentation": "a presentation",
-            "Word": "a word"}.get(n, f"a {n}")
+            "Word": "a Python Word (letters without their group: pass the word itself, "
+                    "or WordFromLetters(B, letters))"}.get(n, f"a {n}")
 
 
 def _unlimited_digits(convert, x):
@@ -360,7 +420,7 @@ def view(v: Any, _depth: int = 0) -> str:
             f"{int_string(v.numerator)}/{int_string(v.denominator)}"
     if isinstance(v, str):
         return '"' + _escape(v) + '"'
-    if v is Fail or v is Infinity:
+    if v is Fail or isinstance(v, _InfinityType):
         return repr(v)
     if isinstance(v, Range):
         if v._len == 0:
@@ -548,7 +608,7 @@ _KIND_ORDER = {"number": 0, "bool": 1, "fail": 2, "string": 3, "list": 4, "recor
 def _kind(v: Any) -> str:
     if isinstance(v, bool):
         return "bool"
-    if isinstance(v, (int, Fraction)) or v is Infinity:
+    if isinstance(v, (int, Fraction, _InfinityType)):
         return "number"
     if v is Fail:
         return "fail"
@@ -605,8 +665,12 @@ def _word_key(w: "GroupWord") -> tuple:
     gens = getattr(P, "generators", None) or []
     if getattr(P, "relators", None) or any(getattr(g, "motion", None) is not None for g in gens):
         if not gens or any(getattr(g, "motion", None) is None for g in gens):
-            raise TypeError("cannot order words of this group: its generators carry no motions, "
-                            "so equal elements cannot be recognised")
+            # = may still decide equality (braidlang.word_problem), but an
+            # order needs a normal form, which only motions and free groups give
+            raise TypeError("cannot sort words of this group (Set, Sort, Collected and < need an "
+                            "order): it is neither a braid group (its generators carry no "
+                            "motions) nor a free group, so its words have no normal form; "
+                            "compare them with = instead")
         from ..homotopy import normal_form
         from .builtins_library import word_motion
         m = word_motion(w)
@@ -710,8 +774,8 @@ def to_python(v: Any) -> Any:
     (the same object, so changes show on both sides)."""
     if v is Fail or v is NO_VALUE:
         return None
-    if v is Infinity:
-        return float("inf")
+    if isinstance(v, _InfinityType):
+        return float("inf") if v is Infinity else float("-inf")
     if isinstance(v, Range):  # Python's own range: 0-based like every Python sequence
         return range(v.first, v.first + v._len * v.step, v.step)
     if isinstance(v, GroupWord):
@@ -728,8 +792,8 @@ def from_python(v: Any) -> Any:
     dicts -> records, callables -> builtins."""
     if v is None:
         return Fail
-    if isinstance(v, float) and v == float("inf"):
-        return Infinity
+    if isinstance(v, float) and v in (float("inf"), float("-inf")):
+        return Infinity if v > 0 else NegInfinity
     if isinstance(v, (bool, int, str, Fraction, Range, Record, Closure, Builtin, GroupWord)):
         return v
     if isinstance(v, range):
