@@ -157,6 +157,8 @@ def to_json(value):
 
     >>> to_json([1, "a", True, None, {"x": (2, 3)}])
     [1, 'a', True, None, {'x': [2, 3]}]
+    >>> to_json(float("inf"))
+    'infinity'
     """
     from fractions import Fraction
 
@@ -166,6 +168,10 @@ def to_json(value):
         # JSON numbers beyond 2^53 lose precision in most readers: keep them exact
         return value if abs(value) < 2 ** 53 else str(value)
     if isinstance(value, float):
+        # infinity (Size of an infinite group) is no JSON number: write it as
+        # the strings nested values already give, not Python's bare Infinity
+        if value in (float("inf"), float("-inf")):
+            return "infinity" if value > 0 else "-infinity"
         return value
     if isinstance(value, Fraction):
         return str(value)
@@ -330,7 +336,7 @@ def _flush_stdout() -> None:
 
 def run_tests(paths: Sequence[str], options: Options) -> int:
     """Run transcripts; print a unified diff per failing file and a summary line each."""
-    from .transcript import run_transcript, transcript_files
+    from .transcript import TranscriptFormatError, run_transcript, transcript_files
 
     status = 0
     files = transcript_files(paths)
@@ -342,6 +348,10 @@ def run_tests(paths: Sequence[str], options: Options) -> int:
             result = run_transcript(path, **options.session_options)
         except OSError as e:
             print(f"{path}: error: cannot read: {e.strerror or e}", file=sys.stderr)
+            status = 1
+            continue
+        except TranscriptFormatError as e:
+            print(f"{path}: error: {e}", file=sys.stderr)
             status = 1
             continue
         if not result.passed and options.update:

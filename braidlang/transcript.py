@@ -97,13 +97,25 @@ def _normalize(lines: list[str]) -> list[str]:
     return lines
 
 
+class TranscriptFormatError(ValueError):
+    """A file that is no braidlang transcript (GAP's own, with ``gap>`` prompts)."""
+
+
 def parse_transcript(text: str) -> list[Block]:
     """The input blocks of a transcript with their expected output.
 
     >>> [(b.line, b.input, b.expected) for b in parse_transcript("# c\\nbrd> 1;\\n1\\nbrd> [\\n> 2];\\n[ 2 ]\\n")]
     [(2, ['1;'], ['1']), (4, ['[', '2];'], ['[ 2 ]'])]
+    >>> parse_transcript("gap> 1;\\n1\\n")
+    Traceback (most recent call last):
+    ...
+    braidlang.transcript.TranscriptFormatError: no 'brd> ' input lines, only GAP's 'gap> ' prompts: write 'brd> ' for the inputs of a braidlang transcript
     """
     lines = text.splitlines()
+    if not any(ln.startswith(PROMPT_MARK) for ln in lines) and any(ln.startswith("gap>") for ln in lines):
+        # GAP's own .tst files: every line would be commentary, and the file would pass
+        raise TranscriptFormatError(f"no '{PROMPT_MARK} ' input lines, only GAP's 'gap> ' prompts: "
+                                    f"write '{PROMPT_MARK} ' for the inputs of a braidlang transcript")
     blocks: list[Block] = []
     i = 0
     while i < len(lines) and not lines[i].startswith(PROMPT_MARK):
@@ -364,5 +376,6 @@ def test_builtin(session, path: str) -> bool:
 
 test_builtin.__test__ = False  # pytest: not a test despite its name
 
-__all__ = ["Block", "Failure", "TranscriptResult", "TranscriptLimitError", "parse_transcript",
+__all__ = ["Block", "Failure", "TranscriptResult", "TranscriptLimitError", "TranscriptFormatError",
+           "parse_transcript",
            "run_transcript", "run_transcript_text", "capture_session", "transcript_files", "test_builtin"]

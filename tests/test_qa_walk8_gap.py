@@ -322,3 +322,19 @@ def test_help_for_last_and_light_planar():
     s.run("x := 5;;")
     assert s.help("last").startswith("last, last2, last3: the values")
     assert "cor:2pointGroups" in s.help("IsLightPlanar") and "converse" in s.help("IsLightPlanar")
+
+
+def test_gap_prompt_transcripts_refused_by_the_command_line_too(tmp_path, capsys):
+    from braidlang.cli import main
+    t = tmp_path / "g.tst"
+    t.write_text("gap> 1;\n1\n")
+    assert main(["--test", str(t)]) == 1
+    assert "only GAP's 'gap> ' prompts" in capsys.readouterr().err
+
+
+def test_json_infinity_is_valid_json(capsys):
+    import json
+    from braidlang.cli import main
+    assert main(["--json", "-e", "infinity; [infinity, -infinity]; Size(FreeGroup(1));"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert [json.loads(x) for x in lines] == ["infinity", ["infinity", "-infinity"], "infinity"]

@@ -1175,15 +1175,11 @@ def _test(interp, path, *opts):
             raise LanguageError(f"cannot read {path!r}: no such file")
         path = str(found)
     try:
-        lines = Path(path).expanduser().read_text(encoding="utf-8").splitlines()
+        return bool(transcript.test_builtin(interp.session, path))
     except (OSError, UnicodeDecodeError) as e:
         raise LanguageError(f"cannot read {path!r}: {getattr(e, 'strerror', None) or e}") from None
-    mark = transcript.PROMPT_MARK
-    if not any(ln.startswith(mark) for ln in lines) and any(ln.startswith("gap>") for ln in lines):
-        # GAP's own .tst files: all their lines would be comments, and pass
-        raise LanguageError(f"{path!r} has no '{mark} ' input lines, only GAP's 'gap> ' prompts: "
-                            f"write '{mark} ' for the inputs of a braidlang transcript")
-    return bool(transcript.test_builtin(interp.session, path))
+    except transcript.TranscriptFormatError as e:
+        raise LanguageError(f"{path!r} has {e}") from None
 
 
 @builtin("RandomSource")
