@@ -3,7 +3,7 @@
 ``braid_group(G, n)`` is the topological group ``pi_1 UC(G, n)``, computed on
 ``G.smallest_subdivision(n)`` (MATH.md 2; for a graph built by construction
 steps, the subdivision of the graph before the last step extended by the new
-edges when that is sufficient, so that the engine's memo is reused); the presentation's ``graph`` is
+edges when that is sufficient, so that the engine's memo can be reused); the presentation's ``graph`` is
 that subdivided copy, and its trace says so.  ``braid_group(G, n,
 discrete=True)`` is exactly ``pi_1 UD(G, n)`` of the given graph.  Either way,
 when the graph is sufficiently subdivided but has chains longer than MATH.md 2
@@ -98,12 +98,13 @@ def braid_group(graph: Graph, n: int, discrete: bool = False, method: str = "kur
     """
     if not isinstance(graph, Graph):
         raise TypeError(f"braid_group takes a Graph, not {type(graph).__name__}")
-    if isinstance(n, bool) or not isinstance(n, int) or n < 0:
-        raise BraidGroupError(f"the number of robots must be an integer >= 0, got {n!r}")
+    n = _robots(n)
     if method == "cube":
         from .reference import braid_group_cube, cube_presentation
         H = graph if discrete else graph.smallest_subdivision(n)
         _check_fits(H, n, "UD")
+        if base is None and not H.is_connected():
+            base = _default_base(H, n)  # the engine's component, not the first n vertices'
         if base is not None:  # the component of the base, as the engine computes it
             _base_indices(H, base, n)
             return cube_presentation(H, n, base=base)
@@ -220,12 +221,13 @@ def pure_braid_group(graph: Graph, n: int, discrete: bool = False, method: str =
     from .engine import ONode, OProduct, OrderedEngine
     if not isinstance(graph, Graph):
         raise TypeError(f"pure_braid_group takes a Graph, not {type(graph).__name__}")
-    if isinstance(n, bool) or not isinstance(n, int) or n < 0:
-        raise BraidGroupError(f"the number of robots must be an integer >= 0, got {n!r}")
+    n = _robots(n)
     if method == "cube":
         from .reference import braid_group_cube, cube_presentation
         H = graph if discrete else graph.smallest_subdivision(n)
         _check_fits(H, n, "OD")
+        if base is None and not H.is_connected():
+            base = _default_base(H, n, ordered=True)  # the engine's component, as for B_n
         if base is not None:
             _base_indices(H, base, n, ordered=True)
             return cube_presentation(H, n, ordered=True, base=base)
@@ -279,6 +281,56 @@ def _ordered_presentation(H: Graph, n: int, order, pos, simplify_factors: bool,
                                                 "components": ncomp, "order": list(E.order)})
 
 
+def _default_base(H: Graph, n: int, ordered: bool = False) -> list[str]:
+    """The base configuration ``method="kurlin"`` takes when none is given
+    (vertex names; robot i at position i when ``ordered``), found without
+    computing any group.  For a disconnected H the components of ``UD(H, n)``
+    are the robots' distributions, with different groups, so
+    ``method="cube"`` must start there too: it used to take the first n
+    vertices, another distribution (MATH.md 3).
+
+    >>> G = Graph.from_edges(["a", "b", "c", "d"], [("a", "b"), ("b", "a"), ("c", "d")])
+    >>> _default_base(G, 3), braid_group(G, 3, discrete=True).base
+    (['a', 'b', 'c'], ('a', 'b', 'c'))
+    """
+    if ordered:
+        from .engine import OrderedEngine
+        _, allc = _ocomponents(OrderedEngine(H), n)
+        return [H.name(w) for _, w in allc[0][1]]
+    E = Engine(H)
+    comps = E.components(frozenset(range(H.num_vertices)), frozenset(range(H.num_edges)))
+    out: list[int] = []
+    for t, (vs, es) in zip(_default_distribution(comps, n), comps):
+        if t:
+            out.extend(E.base_of(vs, es, t))
+    return [H.name(w) for w in sorted(out)]
+
+
+def _default_distribution(comps, n: int) -> list[int]:
+    """How many robots each component of the graph gets when no base is
+    given: the components filled in order, each with as many as fit."""
+    dist, left = [], n
+    for vs, _ in comps:
+        t = min(len(vs), left)
+        dist.append(t)
+        left -= t
+    return dist
+
+
+def _robots(n) -> int:
+    """The number of robots as a Python int: numpy's integers count too (as
+    they do for orders and configurations); a bool, a float or a negative
+    number does not.
+
+    >>> import numpy as np
+    >>> _robots(np.int64(2)), type(_robots(np.int64(2))).__name__
+    (2, 'int')
+    """
+    if isinstance(n, bool) or not isinstance(n, Integral) or n < 0:
+        raise BraidGroupError(f"the number of robots must be an integer >= 0, got {n!r}")
+    return int(n)
+
+
 def _check_fits(H: Graph, n: int, space: str) -> None:
     """``UD(H, n)`` (or ``OD``) is empty when n robots do not fit on H's vertices."""
     if n > H.num_vertices:
@@ -320,7 +372,8 @@ def _prepare(graph: Graph, n: int, discrete: bool, order, space: str = "UD"):
         if extended:
             notes.append(f"topological B_{n}: computed on a sufficient subdivision that extends the "
                          f"one of the graph it was built from ({counted(H.num_vertices, 'vertex', 'vertices')}, "
-                         f"{counted(H.num_edges, 'edge')}; MATH.md 2), so the engine's memo is reused")
+                         f"{counted(H.num_edges, 'edge')}; MATH.md 2), so the memo of an earlier "
+                         "computation on that graph can be reused")
         else:
             notes.append(f"topological B_{n}: computed on the smallest sufficient subdivision "
                          f"({counted(H.num_vertices, 'vertex', 'vertices')}, {counted(H.num_edges, 'edge')}; "
@@ -503,11 +556,7 @@ def _top(E: Engine, n: int, ubase, notes: list[str]):
             dist[comp_of[w]] += 1
         how = "the component of the given base configuration"
     else:
-        dist, left = [], n
-        for vs, _ in comps:
-            t = min(len(vs), left)
-            dist.append(t)
-            left -= t
+        dist = _default_distribution(comps, n)
         how = "the default distribution (components filled in order)"
     parts = ", ".join(f"{t} on {{{', '.join(G.name(w) for w in sorted(vs)[:4])}{', ...' if len(vs) > 4 else ''}}}"
                       for t, (vs, _) in zip(dist, comps) if t)

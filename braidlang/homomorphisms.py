@@ -19,6 +19,11 @@ generators have values; inner automorphisms of H let the first generator range
 over conjugacy classes only.  Generators that share no relator are
 independent, so either way the count is a product over the components of the
 generator-relator incidence.
+Homomorphisms into S_3 (or a subgroup of order 6 of another target) are
+counted by linear algebra first (:func:`_s3_into`): a sign to Z/2 and, over
+it, a crossed homomorphism to Z/3, whose conditions are linear over GF(3);
+the 14-generator presentation of a B_5 whose relators have 20-76 letters took
+over ten minutes by elimination and backtracking, and takes 0.1 s so.
 Homomorphisms *onto* G follow by Moebius inversion over the subgroup lattice:
 ``onto(G) = sum_H mu(H, G) into(H)``.
 
@@ -337,6 +342,112 @@ def _cyclic_into(m: int, n: int, rels: list[list[int]]) -> int:
     return total
 
 
+def _gf2_kernel(rows: list[list[int]], n: int) -> np.ndarray:
+    """A basis (one row each) of the vectors s in GF(2)^n with r . s = 0 for
+    every row r of exponent sums."""
+    M = [[x & 1 for x in r] for r in rows]
+    pivots: list[int] = []
+    rank = 0
+    for c in range(n):
+        p = next((i for i in range(rank, len(M)) if M[i][c]), None)
+        if p is None:
+            continue
+        M[rank], M[p] = M[p], M[rank]
+        for i in range(len(M)):
+            if i != rank and M[i][c]:
+                M[i] = [a ^ b for a, b in zip(M[i], M[rank])]
+        pivots.append(c)
+        rank += 1
+    free = [c for c in range(n) if c not in set(pivots)]
+    basis = np.zeros((len(free), n), dtype=np.int64)
+    for j, f in enumerate(free):
+        basis[j, f] = 1
+        for i, c in enumerate(pivots):
+            basis[j, c] = M[i][f]
+    return basis
+
+
+def _ranks_mod3(A: np.ndarray) -> np.ndarray:
+    """The ranks over GF(3) of a batch of matrices ``A[b]`` (entries 0..2).
+    Each column in turn: every matrix picks a row with a nonzero entry there,
+    scales it to 1 (x^2 = 1 mod 3) and clears the column with it, the pivot row
+    included, so no row needs to be set aside (A itself is not changed)."""
+    B = A.shape[0]
+    rank = np.zeros(B, dtype=np.int64)
+    at = np.arange(B)
+    for c in range(A.shape[2]):
+        nz = A[:, :, c] != 0
+        has = nz.any(axis=1)
+        if not has.any():
+            continue
+        p = nz.argmax(axis=1)
+        P = (A[at, p] * A[at, p, c][:, None]) % 3        # (B, C), P[:, c] = 1
+        P[~has] = 0
+        A = (A - A[:, :, c:c + 1] * P[:, None, :]) % 3
+        rank += has
+    return rank
+
+
+# the work the GF(3) count does without asking (about 3e7 a second), and the
+# most it may do when variable elimination cannot run (what is left then is
+# backtracking, which can take hours); elimination's own cost is hard to
+# foresee (numpy calls per auxiliary variable), so it is not compared
+_S3_LINEAR_CHEAP = 20_000_000
+_S3_LINEAR_WORK = 200_000_000
+
+
+def _s3_into(n: int, rels: list[list[int]], budget: int = _S3_LINEAR_WORK) -> int | None:
+    """|Hom(<x_1..x_n | rels>, S_3)| by linear algebra, or None when that would
+    cost more than ``budget`` (signs x (letters + rows x columns^2)).
+
+    S_3 = Z/3 x| Z/2 (b a b^-1 = a^-1), so a homomorphism is a sign
+    s: G -> Z/2 (a solution of the exponent sums mod 2) and, for each s, a
+    crossed homomorphism c: x_i -> Z/3, whose conditions are linear over
+    GF(3): letter x^e of a relator after a prefix of sign t adds
+    ``(-1)^t c(x)`` (e = 1) or ``-(-1)^(t + s(x)) c(x)`` (e = -1).  So the count
+    is the sum over the 2^k signs of 3^(n - rank).  Backtracking and variable
+    elimination both blow up on presentations with long relators (the
+    14-generator B_5 of a 9-vertex graph ran for more than ten minutes); this
+    is polynomial in n for each sign.
+
+    >>> _s3_into(2, [[1, 1], [2, 2], [1, 2, 1, 2, 1, 2]])   # S_3: 6 automorphisms, 3 onto Z/2, 1 trivial
+    10
+    >>> _s3_into(1, [])   # Z: any element
+    6
+    """
+    if n == 0:
+        return 1
+    sums = []
+    for r in rels:
+        row = [0] * n
+        for x in r:
+            row[abs(x) - 1] += 1
+        sums.append(row)
+    basis = _gf2_kernel(sums, n)
+    k, R = len(basis), len(rels)
+    if R == 0:
+        return 6 ** n
+    if (2 ** k) * (sum(map(len, rels)) + R * n * n) > budget:
+        return None
+    counts: dict[int, int] = {}
+    chunk = max(1, 2_000_000 // (R * n))  # matrices per batch: a few megabytes of int8
+    bits = np.arange(k)
+    for lo in range(0, 2 ** k, chunk):
+        ids = np.arange(lo, min(lo + chunk, 2 ** k))
+        S = ((((ids[:, None] >> bits) & 1) @ basis) % 2).astype(np.int8)   # the signs, (batch, n)
+        A = np.zeros((len(S), R, n), dtype=np.int8)
+        for i, r in enumerate(rels):
+            t = np.zeros(len(S), dtype=np.int8)   # the sign of the prefix
+            for x in r:
+                g = abs(x) - 1
+                sg = 1 - 2 * t
+                A[:, i, g] = (A[:, i, g] + (sg if x > 0 else -sg * (1 - 2 * S[:, g]))) % 3
+                t ^= S[:, g]
+        for rk, m in zip(*np.unique(_ranks_mod3(A), return_counts=True)):
+            counts[int(rk)] = counts.get(int(rk), 0) + int(m)
+    return sum(m * 3 ** (n - rk) for rk, m in counts.items())
+
+
 def _count_into(G: _FiniteGroup, H: list[int], n: int, rels: list[list[int]]) -> int:
     if _is_cyclic(G, H):  # abelian: only the abelianization matters
         return _cyclic_into(len(H), n, rels)
@@ -346,13 +457,28 @@ def _count_into(G: _FiniteGroup, H: list[int], n: int, rels: list[list[int]]) ->
         if not crels:
             total *= h ** len(gens)
             continue
+        s3 = h == 6 and any(G.mult[a][b] != G.mult[b][a] for a in H for b in H)
+        if s3:
+            # the non-abelian group of order 6 is S_3: linear algebra when it
+            # is cheap, or when elimination cannot run
+            loc = {g: i + 1 for i, g in enumerate(gens)}
+            s3rels = [[loc[abs(x) - 1] * (1 if x > 0 else -1) for x in r] for r in crels]
+            c = _s3_into(len(gens), s3rels, _S3_LINEAR_CHEAP)
+            if c is not None:
+                total *= c
+                if total == 0:
+                    return 0
+                continue
         # int64 is exact while every partial count stays below h^(#generators)
         dtype = np.int64 if h ** len(gens) < 2 ** 62 else object
         factors = _factors(G, H, crels, dtype)
         plan = _elimination_order(factors, h)
+        c = None
         if plan is not None:
             c = _eliminate(factors, plan[0], dtype)
-        else:
+        elif s3:
+            c = _s3_into(len(gens), s3rels, _S3_LINEAR_WORK)
+        if c is None:
             c = _count_component(G, H, gens, crels)
         total *= c
         if total == 0:
