@@ -124,6 +124,14 @@ brd> Print("the swap is null-homotopic: ", IsNullHomotopic(Motion(g)), "\n");
 the swap is null-homotopic: false
 brd> Print("the swap, twice, as a word: ", Word(B, Motion(g)^2), "\n");
 the swap, twice, as a word: g1^2
+
+# Graph braid groups are torsion-free, so every element but the identity has
+# infinite order; words are compared through their motions.
+brd> Print("Order(g) = ", Order(g), ", Size(B) = ", Size(B), ", g^2 = g*g: ", g^2 = g*g, "\n");
+Order(g) = infinity, Size(B) = infinity, g^2 = g*g: true
+brd> K4 := BraidGroup(CompleteGraph(4), 2);;
+brd> Print("B_2(K_4) is abelian: ", IsAbelian(K4), "\n");
+B_2(K_4) is abelian: false
 brd> Print("Verify(B): ", Verify(B).text, "\n");
 Verify(B): verification passed
   [ok  ] generators are loops at the base: the generator motion is a valid loop at [a, v]

@@ -37,6 +37,8 @@ KEY_LINES = {
         "m * m^-1 is null-homotopic: true",
         "the swap is null-homotopic: false",
         "the swap, twice, as a word: g1^2",
+        "Order(g) = infinity, Size(B) = infinity, g^2 = g*g: true",
+        "B_2(K_4) is abelian: false",
         "Verify(B): verification passed",
     ],
     "factory.brd": [
