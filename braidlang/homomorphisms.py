@@ -388,12 +388,15 @@ def _ranks_mod3(A: np.ndarray) -> np.ndarray:
     return rank
 
 
-# the work the GF(3) count does without asking (about 3e7 a second), and the
-# most it may do when variable elimination cannot run (what is left then is
-# backtracking, which can take hours); elimination's own cost is hard to
-# foresee (numpy calls per auxiliary variable), so it is not compared
-_S3_LINEAR_CHEAP = 20_000_000
-_S3_LINEAR_WORK = 200_000_000
+# the work the GF(3) count does without asking, and the most it may do when
+# variable elimination cannot run (what is left then is backtracking, which
+# can take hours).  Measured: 1-3e8 units a second (B_5(K_5), B_4(wheel_6),
+# B_3(K_6), B_4(grid 4x4) simplified), so the first is a second or two.
+# Elimination's own cost is hard to foresee (numpy calls per auxiliary
+# variable): with 2e7 here it took 268 s on B_5(K_5), 62 s on B_3(K_6) and
+# 318 s on B_4(grid 4x4), where the linear count takes 0.3, 0.9 and 1.9 s.
+_S3_LINEAR_CHEAP = 500_000_000
+_S3_LINEAR_WORK = 10_000_000_000
 
 
 def _s3_into(n: int, rels: list[list[int]], budget: int = _S3_LINEAR_WORK) -> int | None:

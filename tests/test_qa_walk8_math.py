@@ -176,3 +176,17 @@ def test_numpy_integers_count_robots():
     for bad in (True, 2.0, -1):
         with pytest.raises(BraidGroupError, match="must be an integer >= 0"):
             braid_group(T, bad)
+
+
+def test_s3_count_takes_linear_algebra_where_elimination_was_slow(monkeypatch):
+    # B_3(K_6) simplified (29 generators, 151 relators): variable elimination
+    # took a minute, the GF(3) count under a second; elimination must not run
+    from braidlang import homomorphisms as H
+    from braidlang.families import complete_graph
+    S = braid_group(complete_graph(6), 3).simplified()
+
+    def refuse(*a, **k):
+        raise AssertionError("elimination or backtracking ran")
+    monkeypatch.setattr(H, "_eliminate", refuse)
+    monkeypatch.setattr(H, "_count_component", refuse)
+    assert S.count_homomorphisms("S3") == 37896  # the count the slow path gave too
