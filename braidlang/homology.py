@@ -66,6 +66,32 @@ def chain_vector(signed_cells, column: list[int]) -> dict[int, int]:
     return r
 
 
+def _check_loop(loop, space: ConfigurationSpace, base: tuple[int, ...]) -> None:
+    """Raise MotionError unless ``loop`` is a loop at ``base`` in ``space``.
+
+    A motion on another graph, or an unordered one given to OD (a swap of two
+    robots is a loop in UD, not in OD), read as this space's cells gave a
+    wrong class or an IndexError, so both are refused by name.
+
+    >>> from braidlang.families import star
+    >>> X = ConfigurationSpace(star(3), 2, ordered=True)
+    >>> swap = Motion(star(3), ["1", "v"], [3, 1, 2, -3, -1, -2])   # unordered
+    >>> _check_loop(swap, X, (0, 1))
+    Traceback (most recent call last):
+    ...
+    braidlang.motion.MotionError: the motion is of unordered robots, but this H_1 is of ordered ones
+    """
+    if not isinstance(loop, Motion):
+        raise TypeError(f"a loop must be a Motion, not {type(loop).__name__}")
+    if loop.graph is not space.graph and loop.graph != space.graph:
+        raise MotionError("the motion lives on another graph than this H_1's")
+    if loop.ordered != space.ordered:
+        kinds = ("unordered", "ordered") if space.ordered else ("ordered", "unordered")
+        raise MotionError(f"the motion is of {kinds[0]} robots, but this H_1 is of {kinds[1]} ones")
+    if loop.start_idx != base or not loop.is_loop:
+        raise MotionError("the motion is not a loop at the base configuration of this component")
+
+
 def _space(space_or_graph: ConfigurationSpace | Graph, n: int | None, ordered: bool) -> ConfigurationSpace:
     """The configuration space given, or the one of a graph with n robots."""
     if isinstance(space_or_graph, ConfigurationSpace):
@@ -184,8 +210,7 @@ class FirstHomology:
     def class_of(self, loop: Motion) -> tuple[int, ...]:
         """The class of a loop at the base: free coordinates, then torsion ones
         reduced modulo :attr:`torsion`."""
-        if loop.start_idx != self.base or not loop.is_loop:
-            raise MotionError("the motion is not a loop at the base configuration of this component")
+        _check_loop(loop, self.space, self.base)
         return self.class_of_cells(self.skeleton.cells_of(0, loop.word))
 
     def generated_by(self, classes: Iterable[Sequence[int]]) -> bool:
@@ -722,8 +747,7 @@ class MorseHomology:
 
     def chain_of(self, loop: Motion) -> dict[int, int]:
         """A loop at the base as a vector in the cycle basis."""
-        if loop.start_idx != self.base or not loop.is_loop:
-            raise MotionError("the motion is not a loop at the base configuration of this component")
+        _check_loop(loop, self.space, self.base)
         return self._coords(self.complex.chain_of_word(self._base_r, loop.word))
 
     def generated_by(self, loops, bar=None) -> bool:

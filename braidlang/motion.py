@@ -197,8 +197,11 @@ class Motion:
         occ = {v: i for i, v in enumerate(pos)}  # vertex -> robot slot
         for s, x in enumerate(self.word):
             k = abs(x) - 1
-            if x == 0 or not (0 <= k < len(ends)):
-                raise MotionError(f"step {s + 1}: there is no edge {k}")
+            if x == 0:
+                raise MotionError(f"step {s + 1}: 0 is not a letter (edge k is +-(k+1))")
+            if not k < len(ends):
+                raise MotionError(f"step {s + 1}: there is no edge {k} (the graph has "
+                                  f"{counted(len(ends), 'edge')})")
             u, v = ends[k]
             if x < 0:
                 u, v = v, u

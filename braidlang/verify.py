@@ -21,6 +21,26 @@ whose generators carry motions:
 Check 3 is skipped, saying so, when ``max_cells`` is given and the complex
 has more cells (there is no limit by default).
 
+What a pass proves: the generators are loops at the base, the relators hold
+in pi_1, and the abelianization maps isomorphically onto H_1.  It does *not*
+prove the relators complete: a missing relator that H_1 does not see (a
+commutator) leaves a presentation of a bigger group that still passes.  The
+group of two robots, one on each of two disjoint triangles, is Z^2; the
+free group on the same two loops passes as well (count homomorphisms to S_3,
+``count_homomorphisms``, to tell such groups apart):
+
+>>> from braidlang.graph import Graph
+>>> from braidlang.groups import braid_group
+>>> from braidlang.presentation import Presentation
+>>> G = Graph.from_edges(list("abcxyz"), [("a", "b"), ("b", "c"), ("c", "a"),
+...                                       ("x", "y"), ("y", "z"), ("z", "x")])
+>>> B = braid_group(G, 2, discrete=True, base=["a", "x"])
+>>> [str(r) for r in B.relators], verify(B).ok
+(['g1*g2*g1^-1*g2^-1'], True)
+>>> F = Presentation(B.generators, [], graph=B.graph, robots=2, base=B.base)
+>>> verify(F).ok, B.count_homomorphisms("S3", onto=False), F.count_homomorphisms("S3", onto=False)
+(True, 18, 36)
+
 >>> from braidlang.families import star
 >>> from braidlang.reference import cube_presentation
 >>> r = verify(cube_presentation(star(4), 2))
@@ -87,6 +107,9 @@ def verify(presentation, *, max_cells: int | None = MAX_CELLS, method: str = "mo
     """Check a presentation with motions; see the module docstring."""
     if method not in ("morse", "squares"):
         raise ValueError(f"unknown method {method!r}: use 'morse' or 'squares'")
+    if max_cells is not None and (isinstance(max_cells, bool) or not isinstance(max_cells, int)
+                                  or max_cells < 0):
+        raise ValueError(f"max_cells must be an integer >= 0 or None, not {max_cells!r}")
     P = presentation
     report = VerificationReport()
     graph = P.graph
@@ -105,6 +128,14 @@ def verify(presentation, *, max_cells: int | None = MAX_CELLS, method: str = "mo
             base_idx = Motion(graph, P.base, (), P.ordered).start_idx
         except (MotionError, ValueError) as err:
             problems.append(f"bad base configuration {configuration(P.base)}: {err}")
+        else:
+            # robots = 0 means "not said"; otherwise the base must agree, or
+            # check 3 would build the space of another number of robots
+            if P.robots and len(base_idx) != P.robots:
+                problems.append(f"the base configuration {configuration(P.base)} has "
+                                f"{counted(len(base_idx), 'robot')}, but the presentation is of "
+                                f"{counted(P.robots, 'robot')}")
+                base_idx = None
     if not problems:
         for g, m in zip(gens, motions):
             if m is None:
@@ -125,9 +156,11 @@ def verify(presentation, *, max_cells: int | None = MAX_CELLS, method: str = "mo
                 problems.append(f"{g.name} runs from {configuration(m.start)} to {configuration(m.end)}, "
                                 f"not a loop at {configuration(P.base)}")
     loops_ok = not problems
+    at = configuration(P.base or ())
     report.add("generators are loops at the base", loops_ok,
-               (f"the generator motion is a valid loop at {configuration(P.base or ())}" if len(gens) == 1 else
-                f"all {len(gens)} generator motions are valid loops at {configuration(P.base or ())}")
+               (f"the generator motion is a valid loop at {at}" if len(gens) == 1 else
+                f"there are no generators (base {at})" if not gens else
+                f"all {len(gens)} generator motions are valid loops at {at}")
                if loops_ok else "; ".join(problems[:5]) + (" ..." if len(problems) > 5 else ""))
     if not loops_ok:
         report.skip("relators are null-homotopic", False, "the generators are not loops at the base")
@@ -141,6 +174,7 @@ def verify(presentation, *, max_cells: int | None = MAX_CELLS, method: str = "mo
         bad = _relators_not_null_homotopic(P, graph, motions, bar)
         report.add("relators are null-homotopic", not bad,
                    ("the relator is null-homotopic as a motion" if P.num_relators == 1 else
+                    "there are no relators" if not P.num_relators else
                     f"all {P.num_relators} relators are null-homotopic as motions") if not bad
                    else "; ".join(bad[:5]) + (" ..." if len(bad) > 5 else ""))
         _check_homology(P, report, graph, motions, base_idx, max_cells, method, bar)
@@ -191,7 +225,7 @@ def _check_homology(P, report: VerificationReport, graph, motions, base_idx, max
                     bar) -> None:
     """Check 3: the abelianization is H_1 of the base component, through the motions."""
     from .configuration_space import ConfigurationSpace
-    space = ConfigurationSpace(graph, P.robots or len(base_idx), P.ordered)
+    space = ConfigurationSpace(graph, len(base_idx), P.ordered)  # = P.robots (check 1)
     if max_cells is not None:
         size = space.num_cells()
         if size > max_cells:

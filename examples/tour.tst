@@ -135,5 +135,5 @@ B_2(K_4) is abelian: false
 brd> Print("Verify(B): ", Verify(B).text, "\n");
 Verify(B): verification passed
   [ok  ] generators are loops at the base: the generator motion is a valid loop at [a, v]
-  [ok  ] relators are null-homotopic: all 0 relators are null-homotopic as motions
+  [ok  ] relators are null-homotopic: there are no relators
   [ok  ] abelianization is H_1: H_1 = Z from the Morse complex (1 critical configuration, 1 critical 1-cell, 0 critical squares); the abelianization is Z; the generators' classes generate H_1

@@ -1101,8 +1101,10 @@ def _verify(interp, B):
 
     Checks a braid group's presentation against its motions: every generator a
     loop at the base, every relator null-homotopic, the abelianization equal
-    to H_1 computed from the motions.  Returns a record: ok (true when every
-    check passed), checks (each with name, passed, detail) and text."""
+    to H_1 computed from the motions.  A pass does not prove the relators
+    complete: a missing commutator is not seen (compare CountHomomorphisms).
+    Returns a record: ok (true when every check passed), checks (each with
+    name, passed, detail) and text."""
     rep = want_presentation(B).verify()
     return _report(rep)
 
