@@ -19,16 +19,20 @@ from pygments.token import (Comment, Generic, Keyword, Name, Number, Operator,
 KEYWORDS = (
     "if", "then", "elif", "else", "fi", "for", "in", "do", "od", "while",
     "repeat", "until", "function", "local", "return", "end", "break",
-    "continue", "not", "and", "or", "mod", "rec",
+    "continue", "not", "and", "or", "mod", "rec", "quit",
 )
 #: Constants: shown like keywords but a distinct token, as GAP's manuals do.
 CONSTANTS = ("true", "false", "fail", "infinity", "last", "last2", "last3")
 #: The words of the ``graph ... end`` construction block (the paper's steps).
-GRAPH_WORDS = ("graph", "segment", "add", "hanging", "edge", "stretch", "close", "cycle")
+GRAPH_WORDS = ("graph", "segment", "add", "hanging", "edge", "stretch", "close", "cycle", "vertex")
 
 ALL_WORDS = KEYWORDS + CONSTANTS + GRAPH_WORDS
 
 _IDENT = r"[A-Za-z_][A-Za-z0-9_]*"
+# Only `graph` is reserved: `segment`, `edge`, `cycle`, ... are ordinary names outside a
+# `graph ... end` block (`for edge in Edges(G) do`).  A step word is a keyword when a vertex
+# name or another step word follows it (as in a block), or when it stands alone.
+_STEP_FOLLOWS = (r"\b(?=\s*\Z|\s+(?!(?:" + "|".join(KEYWORDS + CONSTANTS) + r")\b)[A-Za-z0-9_\"])")
 
 
 class BraidlangLexer(RegexLexer):
@@ -41,14 +45,16 @@ class BraidlangLexer(RegexLexer):
 
     tokens = {
         "root": [
+            # `?Name` help request (the REPL allows blanks before the `?`)
+            (r"^([ \t]*)(\?.*)$", bygroups(Whitespace, Generic.Prompt)),
             (r"\s+", Whitespace),
             (r"#.*?$", Comment.Single),
-            (r"^\?.*$", Generic.Prompt),  # `?Name` help request
             (r'"', String.Double, "string"),
             (r"'(?:\\.|[^'\\])'", String.Char),
             (words(KEYWORDS, suffix=r"\b"), Keyword),
             (words(CONSTANTS, suffix=r"\b"), Keyword.Constant),
-            (words(GRAPH_WORDS, suffix=r"\b"), Keyword),
+            (words(("graph",), suffix=r"\b"), Keyword),
+            (words(GRAPH_WORDS[1:], suffix=_STEP_FOLLOWS), Keyword),
             # A capitalised name followed by '(' is a call: builtins and stdlib are
             # written that way; the lexer must not import the evaluator to know them.
             (r"(" + _IDENT + r")(\s*)(\()", bygroups(Name.Function, Whitespace, Punctuation)),
@@ -56,7 +62,7 @@ class BraidlangLexer(RegexLexer):
             (_IDENT, Name.Variable),
             (r"\d+\.\d+(?:[eE][+-]?\d+)?", Number.Float),
             (r"\d+", Number.Integer),
-            (r":=|->|\.\.|<>|<=|>=|[=<>+\-*/^~!]", Operator),
+            (r":=|->|\.\.\.|\.\.|<>|<=|>=|[=<>+\-*/^~!]", Operator),
             (r"[()\[\]{},;:.]", Punctuation),
             (r".", Text),
         ],

@@ -48,7 +48,8 @@ class Progress:
     optional ``message``.  Use it through :func:`progress`."""
 
     __slots__ = ("label", "total", "done", "message", "stream", "active", "rate", "delay",
-                 "check_every", "_next_check", "_start", "_last_draw", "_drawn", "_width", "_last_tick")
+                 "check_every", "_next_check", "_start", "_last_draw", "_drawn", "_width", "_last_tick",
+                 "_cols")
 
     def __init__(self, label: str, total: int | None = None, *, stream: IO | None = None,
                  enabled: bool | None = None, rate: float = 10.0, delay: float = 0.5,
@@ -68,6 +69,7 @@ class Progress:
         self._last_draw = 0.0
         self._drawn = False
         self._width = 0
+        self._cols = 0  # the terminal's width when the bar was last drawn
         self._last_tick = self._start
 
     # ------------------------------------------------------------ updates
@@ -131,12 +133,17 @@ class Progress:
             bar = " [" + "#" * fill + "." * (w - fill) + "]"
         else:
             bar = ""
+        if len(head) + len(tail) > columns - 1:
+            # a narrow terminal: shorten the labels, keep the count (cutting the
+            # line's end hid the numbers, the one thing that moves)
+            keep = max(0, columns - 1 - len(tail) - 3)
+            head = head[:keep] + "..."
         line = head + bar + tail
         return line[:columns - 1]
 
     def _draw(self, now: float) -> None:
         try:
-            cols = shutil.get_terminal_size((80, 24)).columns
+            cols = self._cols = _columns(self.stream)
             line = self.text(now, cols)
             pad = " " * max(0, self._width - len(line))
             self.stream.write("\r" + line + pad)
@@ -151,7 +158,10 @@ class Progress:
         """Remove the bar from the terminal line."""
         if self._drawn:
             try:
-                self.stream.write("\r" + " " * self._width + "\r")
+                # blank the terminal's whole line, not just the bar: a Ctrl-C echoes
+                # "^C" after the bar, and it stayed in front of the REPL's message
+                width = max(self._width, self._cols - 1) if _isatty(self.stream) else self._width
+                self.stream.write("\r" + " " * width + "\r")
                 self.stream.flush()
             except (OSError, ValueError):
                 pass
@@ -200,6 +210,25 @@ def track(items: Iterable[T], label: str, total: int | None = None, **kw) -> Ite
         for x in items:
             yield x
             p.advance()
+
+
+def _isatty(stream: IO) -> bool:
+    try:
+        return bool(stream.isatty())
+    except (AttributeError, ValueError):
+        return False
+
+
+def _columns(stream: IO) -> int:
+    """The width of the terminal the bar is drawn on (``shutil`` asks standard
+    output's, which may be a file while standard error is a narrow terminal)."""
+    try:
+        cols = os.get_terminal_size(stream.fileno()).columns
+        if cols > 0:
+            return cols
+    except (AttributeError, ValueError, OSError):
+        pass
+    return shutil.get_terminal_size((80, 24)).columns
 
 
 def _count(n: int) -> str:

@@ -18,6 +18,7 @@ command line and the pipe mode must start fast.
 """
 from __future__ import annotations
 
+import io
 import os
 import re
 import sys
@@ -177,23 +178,123 @@ braidlang REPL
 Start with:  T := Star(3);  B := BraidGroup(T, 2);  Display(B);"""
 
 
+#: Keywords that belong to a construct documented under another word: ``?fi`` shows ``?if``.
+_HELP_ALIASES = {
+    "then": ("if",), "elif": ("if",), "else": ("if",), "fi": ("if",),
+    "in": ("for",), "do": ("for", "while"), "od": ("for", "while"),
+    "break": ("for", "while"), "continue": ("for", "while"), "until": ("repeat",),
+    "local": ("function",), "return": ("function",), "end": ("function", "graph"),
+    "segment": ("graph",), "add": ("graph",), "hanging": ("graph",), "edge": ("graph",),
+    "stretch": ("graph",), "close": ("graph",), "cycle": ("graph",), "vertex": ("graph",),
+    "QUIT": ("quit",), "-infinity": ("infinity",),
+}
+#: Keywords and constants that no construct's help explains.
+_WORD_HELP = {
+    "true": "true, false: the booleans.  Conditions of if, while and until must be one of them.",
+    "fail": "fail: what a search returns when it finds nothing (Position, First, ...), as in GAP.",
+    "and": "a and b, a or b, not a: boolean operators; 'and' and 'or' evaluate b only when "
+           "needed (false and ... is false), as in GAP.",
+    "mod": "a mod b: the remainder of integers, from 0 to |b| - 1 (-7 mod 3 = 2), as in GAP.",
+}
+_WORD_HELP["false"] = _WORD_HELP["true"]
+_WORD_HELP["or"] = _WORD_HELP["not"] = _WORD_HELP["and"]
+
+
 def help_text(session, text: str) -> str:
-    """The help for a ``?Name`` entry; ``?`` alone explains the REPL."""
-    name = text.strip()[1:].strip().rstrip(";").strip()
-    return session.help(name) if name else REPL_HELP
+    """The help for a ``?Name`` entry; ``?`` alone explains the REPL.
+
+    Every keyword has help (``?fi`` shows that of ``if``, ``?segment`` that of
+    ``graph``); GAP's ``??Name`` is read as ``?Name``.
+
+    >>> from braidlang.session import Session
+    >>> help_text(Session(), "??fi").startswith("if cond then")
+    True
+    """
+    name = text.strip().lstrip("?").strip().rstrip(";").strip()
+    if not name:
+        return REPL_HELP
+    found = session.help(name)
+    if not found.startswith("no help for"):  # a name bound in the session comes first
+        return found
+    if name in _WORD_HELP:
+        return _WORD_HELP[name]
+    if name in _HELP_ALIASES:
+        return "\n\n".join(session.help(w) for w in _HELP_ALIASES[name])
+    return found
 
 
-def is_entry_complete(session, text: str) -> bool:
-    """Whether the REPL should evaluate ``text`` now rather than ask for more."""
+def is_entry_complete(session, text: str, scanner: "EntryScanner | None" = None) -> bool:
+    """Whether the REPL should evaluate ``text`` now rather than ask for more.
+
+    With a ``scanner`` (one per stream of entries) an entry that grows line by
+    line is parsed once in all, not once per line.
+    """
     if not text.strip() or is_help(text) or is_quit(text):
         return True
     if "#" not in text and not text.rstrip().endswith(";"):
         # every complete entry ends in ';': no parse needed for the lines of a long block
         return False
+    if scanner is not None:
+        done = scanner.is_complete(text)
+        if done is not None:
+            return done
     try:
         return bool(session.is_complete(text))
     except BraidlangError:
         return True  # let evaluation report it
+
+
+class EntryScanner:
+    """Whether an entry is complete, answered in time linear in the entry.
+
+    ``Session.is_complete`` parses the whole text, so an entry checked at each
+    of its lines cost time quadratic in its length: ``braidlang < file`` took
+    32 s over a 1000-line function (0.3 s as a script).  This keeps lark's LALR
+    parser state from the previous call and feeds it only the new lines, when
+    the text extends the previous one at a line break (a token never spans
+    lines); otherwise it starts again.  The answers are ``Session.is_complete``'s
+    (True also for text that is already wrong), or None when it cannot tell.
+
+    >>> sc = EntryScanner()
+    >>> sc.is_complete("f := function(x)\\n"), sc.is_complete("f := function(x)\\n return x;\\n")
+    (False, False)
+    >>> sc.is_complete("f := function(x)\\n return x;\\nend;\\n"), sc.is_complete("1 +* 2;")
+    (True, True)
+    """
+
+    def __init__(self) -> None:
+        self._text: str | None = None  # the last incomplete text, and the state after it
+        self._state = None
+
+    def is_complete(self, text: str) -> bool | None:
+        try:
+            from lark.exceptions import UnexpectedInput
+            from lark.lexer import LexerState
+
+            from .language.parser import get_parser
+            parser = get_parser()
+            lexer = parser.parser.lexer
+        except Exception:  # another lark, another parser: let the session parse
+            return None
+        old = self._text
+        if old is not None and len(text) > len(old) and text.startswith(old) \
+                and (old.endswith("\n") or text[len(old)] == "\n"):
+            state, chunk = self._state, text[len(old):]
+        else:
+            state, chunk = parser.parse_interactive(""), text
+        self._text = self._state = None
+        try:
+            # the lexer asks the parser state which keywords it accepts: feed as it goes
+            for token in lexer.lex(LexerState(chunk), state.parser_state):
+                state.feed_token(token)
+            done = "$END" in state.accepts()
+        except UnexpectedInput:
+            return True  # already wrong: the evaluation reports where
+        except Exception:
+            return None
+        if not done:
+            self._text, self._state = text, state
+        return done
 
 
 def evaluate(session, text: str, out: OutputTracker, err: OutputTracker | None = None,
@@ -203,6 +304,9 @@ def evaluate(session, text: str, out: OutputTracker, err: OutputTracker | None =
     Errors (their formatted message), interruptions and internal failures go to
     ``err`` (default ``out``) and never end the session: its state is kept.
     With ``catch_interrupt=False`` a Ctrl-C (KeyboardInterrupt) propagates.
+    When ``out``'s reader has gone (``braidlang < file | head``) it raises
+    BrokenPipeError instead of reporting an error: every later entry would fail
+    the same way (the command line then stops quietly).
     """
     err = err or out
     try:
@@ -215,6 +319,7 @@ def evaluate(session, text: str, out: OutputTracker, err: OutputTracker | None =
         session.run_interactive(text, name, on_view=lambda view: _show(out, (view,)))
         return True
     except BraidlangError as e:
+        _raise_if_output_gone(out)  # Print's BrokenPipeError arrives as a BraidlangError
         _report(out, err, e.formatted())  # what ran before the error was shown already
     except KeyboardInterrupt:
         if not catch_interrupt:
@@ -223,8 +328,29 @@ def evaluate(session, text: str, out: OutputTracker, err: OutputTracker | None =
     except RecursionError:
         _report(out, err, f"{name}: error: recursion depth exceeded")
     except Exception:  # a bug in braidlang: say so, keep the session alive
+        _raise_if_output_gone(out)  # a View text written to a closed pipe
         _report(out, err, "internal error (please report):\n" + traceback.format_exc())
     return False
+
+
+def _raise_if_output_gone(out: OutputTracker) -> None:
+    """Raise BrokenPipeError if ``out`` is a pipe whose reader has closed it."""
+    stream = out.stream
+    try:
+        stream.flush()
+    except BrokenPipeError:
+        raise BrokenPipeError("the output's reader has gone") from None
+    except (OSError, ValueError):
+        return
+    try:  # the write end of a pipe reports POLLERR once the reader has closed it
+        import select
+        poller = select.poll()
+        poller.register(stream.fileno(), select.POLLOUT)
+        gone = any(ev & select.POLLERR for _, ev in poller.poll(0))
+    except (OSError, ValueError, AttributeError):  # StringIO, no poll on this system
+        return
+    if gone:
+        raise BrokenPipeError("the output's reader has gone")
 
 
 def _show(out: OutputTracker, views) -> None:
@@ -250,6 +376,7 @@ def statements(lines: Iterable[str], session) -> Iterable[tuple[int, str]]:
     """
     buf: list[str] = []
     first = 1
+    scanner = EntryScanner()
     for lineno, line in enumerate(lines, 1):
         if not buf:
             if not line.strip():
@@ -257,7 +384,7 @@ def statements(lines: Iterable[str], session) -> Iterable[tuple[int, str]]:
             first = lineno
         buf.append(line if line.endswith("\n") else line + "\n")
         text = "".join(buf)
-        if is_entry_complete(session, text):
+        if is_entry_complete(session, text, scanner):
             yield first, text
             buf = []
     if buf and "".join(buf).strip():
@@ -272,15 +399,21 @@ def run_pipe(session=None, stdin: IO[str] | None = None, out: OutputTracker | No
     Values of statements ending in ``;`` are printed, ``;;`` hides them; an error
     is printed to ``err`` with its line in the whole input, and reading goes on.
     Returns the exit status: 1 if any error happened, else 0; Ctrl-C stops
-    reading and gives 130.
+    reading and gives 130.  If standard output's reader goes away, it raises
+    BrokenPipeError (see :func:`evaluate`) rather than report every later entry.
     """
     stdin = stdin if stdin is not None else sys.stdin
+    if stdin is None:  # started with standard input closed (`braidlang <&-`): no input
+        stdin = io.StringIO()
     out = out or OutputTracker()
     err = err or OutputTracker(sys.stderr)
     session = _session_writing_to(session, out)
     status = 0
+    bad: list[str] = []  # the message for a line that is not UTF-8, when there is one
     with InterruptWatch() as watch:
-        for first, text in statements(stdin, session):
+        for first, text in statements(_utf8_lines(stdin, name, bad), session):
+            if bad:  # the entry the undecodable line cut short: not run
+                break
             if is_quit(text):
                 break
             # Pad with newlines so that error positions are lines of the whole input.
@@ -291,9 +424,51 @@ def run_pipe(session=None, stdin: IO[str] | None = None, out: OutputTracker | No
                 break
             if quit_requested(session):
                 break
+    if bad and status != 130:
+        _report(out, err, bad[0])
+        status = 1
     out.newline_if_needed()
     out.flush()
     return status
+
+
+def _utf8_lines(stdin: IO[str], name: str, bad: list[str]) -> Iterable[str]:
+    """The lines of ``stdin``, up to the first one that is not UTF-8 text.
+
+    A script's input is UTF-8 (as the files ``Read`` reads): a line that is not
+    stops the reading with a message (appended to ``bad``) naming its line
+    and column, instead of a traceback from the decoder, and the entries before
+    it have run.  A byte order mark at the start is dropped (Windows editors
+    write one).
+    """
+    try:  # undecodable bytes arrive as U+DC80..U+DCFF, so the line is known exactly
+        stdin.reconfigure(errors="surrogateescape")  # type: ignore[attr-defined]
+    except (AttributeError, ValueError, OSError):  # StringIO, a stream already read from
+        pass
+    lineno = 0
+    lines = iter(stdin)
+    while True:
+        try:
+            line = next(lines)
+        except StopIteration:
+            return
+        except UnicodeDecodeError as e:  # a strict stream that could not be reconfigured
+            bad.append(f"{name}:{lineno + 1}: error: the input is not UTF-8 text ({e.reason}); "
+                       "the lines from here on were not read")
+            return
+        lineno += 1
+        if lineno == 1 and line.startswith("\ufeff"):
+            line = line[1:]
+        m = _NOT_UTF8.search(line)
+        if m:
+            byte = ord(m.group(0)) - 0xDC00
+            bad.append(f"{name}:{lineno}:{m.start() + 1}: error: the input is not UTF-8 text "
+                       f"(byte 0x{byte:02x}); the lines from here on were not read")
+            return
+        yield line
+
+
+_NOT_UTF8 = re.compile("[\udc80-\udcff]")
 
 
 def _session_writing_to(session, out: OutputTracker):
@@ -331,8 +506,13 @@ def make_completer(session):
                 return
             in_string = _inside_string(before)
             try:
-                vertices = list(session.vertex_names())
-                names = [] if in_string else list(session.names()) + list(ALL_WORDS)
+                head = before[:len(before) - len(word)]
+                if not in_string and _FIELD_OF.search(head):
+                    # r.na<Tab>: the components of the record r, not every builtin
+                    vertices, names = [], _record_fields(session, head)
+                else:
+                    vertices = list(session.vertex_names())
+                    names = [] if in_string else list(session.names()) + list(ALL_WORDS)
             except Exception:  # completion must never break the prompt
                 return
             seen = set()
@@ -342,6 +522,33 @@ def make_completer(session):
                     yield Completion(cand, start_position=-len(word))
 
     return BraidlangCompleter()
+
+
+# a `.` that selects a component (`r.`, `r.a.`, `f(x).`), not the end of a range `[1..`
+_FIELD_OF = re.compile(r"(?<!\.)\.$")
+_NAME_CHAIN = re.compile(r"(?<![.\w])([A-Za-z_]\w*(?:\.\w+)*)\.$")
+
+
+def _record_fields(session, head: str) -> list[str]:
+    """The component names of the record that ``head`` (ending in ``r.a.``) names, if any.
+
+    >>> from braidlang.session import Session
+    >>> s = Session(); _ = s.run("r := rec(ab := rec(x := 1), c := 2);")
+    >>> _record_fields(s, "Print(r."), _record_fields(s, "r.ab."), _record_fields(s, "f(1).")
+    (['ab', 'c'], ['x'], [])
+    """
+    from .language.values import Record
+
+    m = _NAME_CHAIN.search(head)
+    if not m:
+        return []
+    first, *rest = m.group(1).split(".")
+    value = session.interp.globals.get(first)
+    for field in rest:
+        if not isinstance(value, Record):
+            return []
+        value = value.get(field)
+    return [str(k) for k in value] if isinstance(value, Record) else []
 
 
 def _inside_string(text: str) -> bool:
@@ -400,11 +607,12 @@ def run_repl(session=None, *, input=None, output=None, out: OutputTracker | None
 
     bindings = KeyBindings()
     guard = _PromptInterrupts()
+    scanner = EntryScanner()  # a long paste: each Enter parses only the new line
 
     @bindings.add("enter")
     def _enter(event):
         buf = event.current_buffer
-        if is_entry_complete(session, buf.text):
+        if is_entry_complete(session, buf.text, scanner):
             guard.accepted()
             buf.validate_and_handle()
         else:
@@ -425,6 +633,11 @@ def run_repl(session=None, *, input=None, output=None, out: OutputTracker | None
                 return
 
     hist = SafeFileHistory(history or history_path())
+    if output is None:
+        # `braidlang > log` or `braidlang | tee log`: draw the prompt on the terminal
+        # (stderr) rather than as plain text into the log, where the user saw nothing
+        from prompt_toolkit.output import create_output
+        output = create_output(always_prefer_tty=True)
     prompt = PromptSession(
         message=PROMPT, multiline=True, prompt_continuation=CONTINUATION,
         key_bindings=bindings, lexer=PygmentsLexer(BraidlangLexer),
@@ -461,7 +674,7 @@ def run_repl(session=None, *, input=None, output=None, out: OutputTracker | None
 
 def main(argv: list[str] | None = None) -> int:
     """Start the REPL on a terminal, the pipe mode otherwise (``braidlang`` with no argument)."""
-    if sys.stdin.isatty():
+    if sys.stdin is not None and sys.stdin.isatty():
         return run_repl()
     return run_pipe()
 
