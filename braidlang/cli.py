@@ -206,8 +206,9 @@ def _make_session(options: Options, out=None):
 
 def _read_source(path: str) -> str:
     if path == "-":
-        return sys.stdin.read()
-    with open(path, encoding="utf-8") as f:
+        return sys.stdin.read() if sys.stdin is not None else ""
+    # utf-8-sig: a byte order mark (Windows editors write one) is not a character of the script
+    with open(path, encoding="utf-8-sig") as f:
         return f.read()
 
 
@@ -390,14 +391,18 @@ def main(argv: Sequence[str] | None = None) -> int:
         from . import repl
         out = repl.OutputTracker()
         session = _make_session(options, out=out)
+        status = 0
         if options.jobs:
             status = run_jobs(options, session)
             if not options.interactive or status == 130 or session.quit_requested:
                 return status
             # like GAP after reading its files: the REPL, errors and all kept in view
-        if sys.stdin.isatty():
-            return repl.run_repl(session, out=out)
-        return repl.run_pipe(session, out=out)
+        if sys.stdin is not None and sys.stdin.isatty():  # `braidlang <&-`: no stdin at all
+            after = repl.run_repl(session, out=out)
+        else:
+            after = repl.run_pipe(session, out=out)
+        # -i after scripts: an error in a script still fails the run
+        return after if after else status
     except KeyboardInterrupt:
         _flush_stdout()
         print("interrupted", file=sys.stderr)

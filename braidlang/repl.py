@@ -178,28 +178,6 @@ braidlang REPL
 Start with:  T := Star(3);  B := BraidGroup(T, 2);  Display(B);"""
 
 
-#: Keywords that belong to a construct documented under another word: ``?fi`` shows ``?if``.
-_HELP_ALIASES = {
-    "then": ("if",), "elif": ("if",), "else": ("if",), "fi": ("if",),
-    "in": ("for",), "do": ("for", "while"), "od": ("for", "while"),
-    "break": ("for", "while"), "continue": ("for", "while"), "until": ("repeat",),
-    "local": ("function",), "return": ("function",), "end": ("function", "graph"),
-    "segment": ("graph",), "add": ("graph",), "hanging": ("graph",), "edge": ("graph",),
-    "stretch": ("graph",), "close": ("graph",), "cycle": ("graph",), "vertex": ("graph",),
-    "QUIT": ("quit",), "-infinity": ("infinity",),
-}
-#: Keywords and constants that no construct's help explains.
-_WORD_HELP = {
-    "true": "true, false: the booleans.  Conditions of if, while and until must be one of them.",
-    "fail": "fail: what a search returns when it finds nothing (Position, First, ...), as in GAP.",
-    "and": "a and b, a or b, not a: boolean operators; 'and' and 'or' evaluate b only when "
-           "needed (false and ... is false), as in GAP.",
-    "mod": "a mod b: the remainder of integers, from 0 to |b| - 1 (-7 mod 3 = 2), as in GAP.",
-}
-_WORD_HELP["false"] = _WORD_HELP["true"]
-_WORD_HELP["or"] = _WORD_HELP["not"] = _WORD_HELP["and"]
-
-
 def help_text(session, text: str) -> str:
     """The help for a ``?Name`` entry; ``?`` alone explains the REPL.
 
@@ -211,16 +189,7 @@ def help_text(session, text: str) -> str:
     True
     """
     name = text.strip().lstrip("?").strip().rstrip(";").strip()
-    if not name:
-        return REPL_HELP
-    found = session.help(name)
-    if not found.startswith("no help for"):  # a name bound in the session comes first
-        return found
-    if name in _WORD_HELP:
-        return _WORD_HELP[name]
-    if name in _HELP_ALIASES:
-        return "\n\n".join(session.help(w) for w in _HELP_ALIASES[name])
-    return found
+    return session.help(name) if name else REPL_HELP
 
 
 def is_entry_complete(session, text: str, scanner: "EntryScanner | None" = None) -> bool:

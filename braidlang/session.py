@@ -274,7 +274,7 @@ class Session:
         self._check_file_access("Read")
         p = self._resolve(path)
         try:
-            text = p.read_text(encoding="utf-8")
+            text = p.read_text(encoding="utf-8-sig")  # a byte order mark is no character
         except OSError as e:
             raise LanguageError(f"cannot read {path!r}: {e.strerror or e}") from None
         except UnicodeDecodeError:
@@ -418,7 +418,7 @@ class Session:
         b = self.interp.builtins.get(name)
         if b is not None:
             return b.doc or f"{name}: a builtin function (no description)"
-        from .language.builtins import KEYWORD_HELP
+        from .language.builtins import KEYWORD_ALIASES, KEYWORD_HELP
         if name in ("last", "last2", "last3"):  # bound to values, but ?last asks what they are
             return KEYWORD_HELP["last"]
         if name in self._stdlib():
@@ -433,6 +433,8 @@ class Session:
             return f"{name} = {view(v)}"
         if name in KEYWORD_HELP:
             return KEYWORD_HELP[name]
+        if name in KEYWORD_ALIASES:  # ?fi: the help of if
+            return "\n\n".join(KEYWORD_HELP[w] for w in KEYWORD_ALIASES[name])
         close = [n for n in self.names() if n.lower() == name.lower() or n.lower().startswith(name.lower())]
         hint = f"; did you mean {', '.join(close[:5])}?" if close and name else ""
         return f"no help for '{name}'{hint}"

@@ -335,3 +335,40 @@ def test_repl_enter_extends_the_scanned_entry():
     assert not is_entry_complete(s, "if true then\n  x := 1;", sc)
     assert not is_entry_complete(s, "if false then\n  x := 1;", sc)
     assert is_entry_complete(s, "if true then\n  x := 1;fi;", sc)
+
+
+# ---- follow-ups outside the REPL module (command line, session)
+def test_script_files_with_a_byte_order_mark(tmp_path):
+    import subprocess
+    import sys
+    f = tmp_path / "bom.brd"
+    f.write_bytes(b'\xef\xbb\xbfx := 3;; Print(x, "\\n");\n')
+    for args in ([str(f)], ["-e", f'Read("{f}");']):
+        r = subprocess.run([sys.executable, "-m", "braidlang", *args], capture_output=True, text=True)
+        assert (r.returncode, r.stdout, r.stderr) == (0, "3\n", ""), args
+
+
+def test_interactive_after_a_failing_script_keeps_the_failure():
+    import subprocess
+    import sys
+    r = subprocess.run([sys.executable, "-m", "braidlang", "-i", "-e", "1/0;"],
+                       stdin=subprocess.DEVNULL, capture_output=True, text=True)
+    assert r.returncode == 1 and "division by zero" in r.stderr
+
+
+def test_closed_stdin_is_no_input():
+    import subprocess
+    import sys
+    r = subprocess.run([sys.executable, "-m", "braidlang"], stdin=subprocess.DEVNULL,
+                       capture_output=True, text=True)
+    assert r.returncode == 0 and "Traceback" not in r.stderr
+    r = subprocess.run(f'"{sys.executable}" -m braidlang <&-', shell=True, capture_output=True,
+                       text=True, executable="/bin/bash")
+    assert r.returncode == 0 and "Traceback" not in r.stderr
+
+
+def test_keyword_help_in_the_python_api_too():
+    from braidlang import Session
+    s = Session()
+    assert s.help("fi").startswith("if cond then") and s.help("segment").startswith("graph ... end")
+    assert s.help("-infinity").startswith("infinity") and "no help" not in s.help("true")

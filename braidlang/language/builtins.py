@@ -41,3 +41,23 @@ KEYWORD_HELP = {
                 "number leaves either unchanged (infinity + 1 = infinity; infinity - infinity "
                 "is an error).",
 }
+KEYWORD_HELP.update({
+    "true": "true, false: the booleans.  Conditions of if, while and until must be one of them.",
+    "fail": "fail: what a search returns when it finds nothing (Position, First, ...), as in GAP.",
+    "and": "a and b, a or b, not a: boolean operators; 'and' and 'or' evaluate b only when "
+           "needed (false and ... is false), as in GAP.",
+    "mod": "a mod b: the remainder of integers, from 0 to |b| - 1 (-7 mod 3 = 2), as in GAP.",
+})
+KEYWORD_HELP["false"] = KEYWORD_HELP["true"]
+KEYWORD_HELP["or"] = KEYWORD_HELP["not"] = KEYWORD_HELP["and"]
+
+#: Keywords that belong to a construct documented under another word: ``?fi`` shows ``?if``.
+KEYWORD_ALIASES = {
+    "then": ("if",), "elif": ("if",), "else": ("if",), "fi": ("if",),
+    "in": ("for",), "do": ("for", "while"), "od": ("for", "while"),
+    "break": ("for", "while"), "continue": ("for", "while"), "until": ("repeat",),
+    "local": ("function",), "return": ("function",), "end": ("function", "graph"),
+    "segment": ("graph",), "add": ("graph",), "hanging": ("graph",), "edge": ("graph",),
+    "stretch": ("graph",), "close": ("graph",), "cycle": ("graph",), "vertex": ("graph",),
+    "QUIT": ("quit",), "-infinity": ("infinity",),
+}
