@@ -76,9 +76,11 @@ class BraidlangError(Exception):
                 width = min(self.end_column, len(src) + 1) - start
             else:
                 width = 1
-            # keep tabs so the caret lines up under the source in a terminal
-            pad = "".join(c if c == "\t" else " " for c in src[:start - 1])
-            lines.append(pad + "^" * max(width, 1))
+            # keep tabs, and two columns for a wide character (CJK), so the
+            # caret lines up under the source in a terminal
+            pad = "".join(c if c == "\t" else " " * _cells(c) for c in src[:start - 1])
+            under = sum(_cells(c) for c in src[start - 1:start - 1 + max(width, 1)])
+            lines.append(pad + "^" * (under or max(width, 1)))  # past the end: the width
         lines.extend(shown_stack(self.stack))
         return "\n".join(lines)
 
@@ -87,6 +89,15 @@ class BraidlangError(Exception):
 
     def __reduce__(self):  # picklable with its fields (multiprocessing, hypothesis)
         return (_rebuild, (self.message, self.__dict__))
+
+
+def _cells(c: str) -> int:
+    """The terminal columns of a character: 2 for East Asian wide ones, 0 for
+    combining marks, else 1."""
+    import unicodedata
+    if unicodedata.combining(c):
+        return 0
+    return 2 if unicodedata.east_asian_width(c) in ("W", "F") else 1
 
 
 def _rebuild(message: str, state: dict) -> BraidlangError:

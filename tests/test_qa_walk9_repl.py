@@ -372,3 +372,12 @@ def test_keyword_help_in_the_python_api_too():
     s = Session()
     assert s.help("fi").startswith("if cond then") and s.help("segment").startswith("graph ... end")
     assert s.help("-infinity").startswith("infinity") and "no help" not in s.help("true")
+
+
+def test_caret_under_wide_characters():
+    from braidlang import Session
+    from braidlang.errors import BraidlangError
+    with pytest.raises(BraidlangError) as e:
+        Session().run('x := "日本" + nope;')
+    src, caret = e.value.formatted().splitlines()[1:3]
+    assert caret == " " * 14 + "^^^^"  # "日本" takes four columns, not two
