@@ -613,9 +613,8 @@ def pure_index_check(graph: Graph, n: int, discrete: bool = True, max_cosets: in
     (2, 2, True)
     """
     from math import factorial
-    from sympy.combinatorics.fp_groups import FpGroup
-    from sympy.combinatorics.free_groups import free_group
     from .configuration_space import ConfigurationSpace
+    from .word_problem import sympy_fp_group
     if not graph.is_connected():
         raise BraidGroupError("pure_index_check needs a connected graph")
     B = braid_group(graph, n, discrete=discrete).simplified()
@@ -630,16 +629,8 @@ def pure_index_check(graph: Graph, n: int, discrete: bool = True, max_cosets: in
     if B.num_generators == 0:
         index = 1
     else:
-        F, *xs = free_group(", ".join(f"x{i}" for i in range(B.num_generators)))
-
-        def word(letters):
-            w = F.identity
-            for a in letters:
-                w = w * (xs[a - 1] if a > 0 else xs[-a - 1] ** -1)
-            return w
-
-        Gp = FpGroup(F, [word(r.letters) for r in B.relators])
-        sub = [word(w) for w in images] or [F.identity]
+        Gp, word = sympy_fp_group(B.num_generators, [r.letters for r in B.relators])
+        sub = [word(w) for w in images] or [word(())]
         C = Gp.coset_enumeration(sub, max_cosets=max_cosets)
         C.compress()
         index = len(C.table)

@@ -34,7 +34,7 @@ from fractions import Fraction
 from typing import Sequence
 
 from .presentation import Presentation, PresentationError
-from .words import free_reduce
+from .words import cyclic_key, cyclic_reduce, free_reduce
 
 # Todd-Coxeter in pure Python: 20000 cosets of an infinite group take ~5 s
 # (sympy 1.14, this machine), 5000 about one second
@@ -62,8 +62,9 @@ def _letters(P: Presentation, w) -> tuple[int, ...]:
     return letters
 
 
-def _loop(P: Presentation, letters: Sequence[int]):
-    """The product of the generators' loops (the empty word: the constant loop)."""
+def loop_of(P: Presentation, letters: Sequence[int]):
+    """The product of the generators' loops for a word of a braid group's
+    presentation (the empty word: the constant loop at the base)."""
     from .motion import Motion
     gens = P.generators
     base = P.base if P.base is not None else gens[0].motion.start
@@ -76,7 +77,28 @@ def _loop(P: Presentation, letters: Sequence[int]):
 
 def _is_identity_loop(P: Presentation, letters: Sequence[int]) -> bool:
     from .homotopy import is_null_homotopic
-    return not letters or is_null_homotopic(_loop(P, letters))
+    return not letters or is_null_homotopic(loop_of(P, letters))
+
+
+def sympy_fp_group(k: int, relators: Sequence[Sequence[int]]) -> tuple:
+    """sympy's ``FpGroup`` on generators x0 .. x(k-1) with these relators
+    (letters +-(i+1)), and the function taking letters to its words.
+
+    >>> G, word = sympy_fp_group(2, [[1, 1], [2, 2, 2], [1, 2, 1, 2]])
+    >>> G.order(), word([1, -2])
+    (6, x0*x1**-1)
+    """
+    from sympy.combinatorics.fp_groups import FpGroup
+    from sympy.combinatorics.free_groups import free_group
+    F, *xs = free_group(", ".join(f"x{i}" for i in range(k)))
+
+    def word(letters: Sequence[int]):
+        w = F.identity
+        for a in letters:
+            w = w * (xs[a - 1] if a > 0 else xs[-a - 1] ** -1)
+        return w
+
+    return FpGroup(F, [word(r) for r in relators]), word
 
 
 class _CosetTable:
@@ -85,17 +107,7 @@ class _CosetTable:
 
     def __init__(self, k: int, relators: Sequence[Sequence[int]], max_cosets: int, what: str,
                  invariants: str):
-        from sympy.combinatorics.fp_groups import FpGroup
-        from sympy.combinatorics.free_groups import free_group
-        F, *xs = free_group(", ".join(f"x{i}" for i in range(k)))
-
-        def word(letters):
-            w = F.identity
-            for a in letters:
-                w = w * (xs[a - 1] if a > 0 else xs[-a - 1] ** -1)
-            return w
-
-        G = FpGroup(F, [word(r) for r in relators])
+        G, word = sympy_fp_group(k, relators)
         try:
             C = G.coset_enumeration([], max_cosets=max_cosets)
         except ValueError:  # sympy's way of saying it gave up
@@ -108,10 +120,10 @@ class _CosetTable:
         self.table = C.table
         # C.A lists each generator and its inverse: the column of each letter
         col = {gen: j for j, gen in enumerate(C.A)}
-        self.column = {}
-        for i, x in enumerate(xs):
-            self.column[i + 1] = col[x]
-            self.column[-(i + 1)] = col[x ** -1]
+        self.column: dict[int, int] = {}
+        for i in range(k):
+            self.column[i + 1] = col[word([i + 1])]
+            self.column[-(i + 1)] = col[word([-(i + 1)])]
 
     @property
     def size(self) -> int:
@@ -137,8 +149,11 @@ class _Simplified:
         self.images = [tuple(w.letters) for w in subst]
         self._table: _CosetTable | None = None
         self._invariants: list[int] | None = None
-        self._basis: dict[int, list[Fraction]] | None = None
         self._hermite: list[tuple[int, list[int]]] | None = None
+        # the relators up to rotation and inversion, and their lengths
+        reduced = [cyclic_reduce(r) for r in self.relators]
+        self._keys = {cyclic_key(r) for r in reduced}
+        self._lengths = sorted({len(r) for r in reduced if r})
 
     def image(self, letters: Sequence[int]) -> list[int]:
         """The word in the simplified generators, freely reduced."""
@@ -152,26 +167,17 @@ class _Simplified:
     def is_free(self) -> bool:
         return not self.relators
 
-    def infinite_in_homology(self, letters: Sequence[int]) -> bool:
-        """Whether the word's class in H_1 has infinite order: its exponent
-        sums are not a rational combination of the relators'.  Such an
-        element has infinite order, and is not the identity."""
-        v = [0] * self.k
-        for x in letters:
-            v[abs(x) - 1] += 1 if x > 0 else -1
-        if not any(v):
-            return False
-        if self._basis is None:
-            self._basis = {}  # pivot column -> row, reduced over the rationals
-            for r in self.relators:
-                row = [0] * self.k
-                for x in r:
-                    row[abs(x) - 1] += 1 if x > 0 else -1
-                row = self._reduce([Fraction(c) for c in row])
-                piv = next((j for j, c in enumerate(row) if c), None)
-                if piv is not None:
-                    self._basis[piv] = [c / row[piv] for c in row]
-        return any(self._reduce([Fraction(c) for c in v]))
+    def is_relator_power(self, w: Sequence[int]) -> bool:
+        """Whether w is conjugate to a power of a relator or of its inverse
+        (so trivial): cyclically reduced, it is u^j for a rotation u of one
+        (b^6 with the relator b^3)."""
+        c = tuple(cyclic_reduce(w))
+        for n in self._lengths:
+            if n > len(c):
+                break
+            if len(c) % n == 0 and c[:n] * (len(c) // n) == c and cyclic_key(c[:n]) in self._keys:
+                return True
+        return False
 
     def homology_order(self, letters: Sequence[int]) -> int | float:
         """The order of the word's class in H_1 = Z^k / (relator rows):
@@ -179,17 +185,14 @@ class _Simplified:
         its class has infinite order.  A word whose class is not trivial is
         not the identity, and the order of an element is a multiple of the
         order of its class."""
-        v = [0] * self.k
-        for x in letters:
-            v[abs(x) - 1] += 1 if x > 0 else -1
+        v = _exponents(self.k, letters)
         if not any(v):
             return 1
-        if self.infinite_in_homology(letters):
-            return math.inf
         if self._hermite is None:
             self._hermite = _hermite_rows(self.k, self.relators)
-        # v = sum c_i b_i over Q (b_i the echelon Z-basis of the relator
-        # lattice); d v is in the lattice exactly when every d c_i is an integer
+        # reduced along the echelon Z-basis b_i of the relator lattice, v is
+        # sum c_i b_i plus a rest: a rest means v is no rational combination
+        # (infinite order); else d v is in the lattice iff every d c_i is an integer
         w = [Fraction(c) for c in v]
         d = 1
         for piv, b in self._hermite:
@@ -197,14 +200,7 @@ class _Simplified:
                 c = w[piv] / b[piv]
                 d = d * c.denominator // math.gcd(d, c.denominator)
                 w = [x - c * y for x, y in zip(w, b)]
-        return d
-
-    def _reduce(self, row: list) -> list:
-        for piv, b in sorted(self._basis.items()):
-            if row[piv]:
-                f = row[piv]
-                row = [c - f * d for c, d in zip(row, b)]
-        return row
+        return math.inf if any(w) else d
 
     def invariants(self) -> list[int]:
         if self._invariants is None:
@@ -228,13 +224,7 @@ def _hermite_rows(k: int, relators) -> list[tuple[int, list[int]]]:
     """An echelon Z-basis of the lattice spanned by the relators' exponent
     vectors: (pivot column, row) pairs, pivots increasing (integer row
     operations only, so the rows span the same lattice)."""
-    rows = []
-    for r in relators:
-        row = [0] * k
-        for x in r:
-            row[abs(x) - 1] += 1 if x > 0 else -1
-        if any(row):
-            rows.append(row)
+    rows = [row for row in (_exponents(k, r) for r in relators) if any(row)]
     basis = []
     col = 0
     while rows and col < k:
@@ -254,6 +244,14 @@ def _hermite_rows(k: int, relators) -> list[tuple[int, list[int]]]:
         rows = [r for r in rest if any(r)]
         col += 1
     return basis
+
+
+def _exponents(k: int, letters: Sequence[int]) -> list[int]:
+    """The exponent sum of each of k generators in a word."""
+    v = [0] * k
+    for x in letters:
+        v[abs(x) - 1] += 1 if x > 0 else -1
+    return v
 
 
 def _simplified(P: Presentation) -> _Simplified:
@@ -316,33 +314,10 @@ def is_abelian(P: Presentation, max_cosets: int = MAX_COSETS) -> bool:
     if S.is_free:
         return S.k <= 1
     commutators = [(i, j, -i, -j) for i in range(1, S.k + 1) for j in range(i + 1, S.k + 1)]
-    rels = set(S.relators)
-    if all(_is_rotation_of_relator(c, rels) for c in commutators):
+    if all(S.is_relator_power(c) for c in commutators):
         return True
     t = S.table(max_cosets, "whether the group is abelian")
     return all(t.act(0, c) == 0 for c in commutators)
-
-
-def _cyclically_reduced(w: Sequence[int]) -> tuple[int, ...]:
-    i, j = 0, len(w)
-    while j - i > 1 and w[i] == -w[j - 1]:
-        i, j = i + 1, j - 1
-    return tuple(w[i:j])
-
-
-def _is_rotation_of_relator(c: tuple[int, ...], rels: set[tuple[int, ...]]) -> bool:
-    """Whether the cyclically reduced word c is a cyclic rotation of a power
-    of a relator or of its inverse (so a conjugate of that power, trivial)."""
-    inv = tuple(-x for x in reversed(c))
-    if any(w[i:] + w[:i] in rels for w in (c, inv) for i in range(len(w))):
-        return True
-    for r in rels:  # c = r'^j for a rotation r' of r (b^6 with the relator b^3)
-        n = len(r)
-        if n and len(c) % n == 0 and len(c) > n:
-            j = len(c) // n
-            if any(w[i:] + w[:i] == r * j for w in (c, inv) for i in range(n)):
-                return True
-    return False
 
 
 def words_equal(P: Presentation, a, b, max_cosets: int = MAX_COSETS) -> bool:
@@ -365,8 +340,8 @@ def words_equal(P: Presentation, a, b, max_cosets: int = MAX_COSETS) -> bool:
         return True
     if S.is_free or S.homology_order(w) != 1:
         return False  # a nontrivial reduced word of a free group, or not 1 in H_1
-    if _is_rotation_of_relator(_cyclically_reduced(w), set(S.relators)):
-        return True  # a conjugate of a relator or of its inverse
+    if S.is_relator_power(w):
+        return True  # a conjugate of a power of a relator
     return S.table(max_cosets, "whether these words are equal").act(0, w) == 0
 
 
@@ -393,7 +368,7 @@ def element_order(P: Presentation, w, max_cosets: int = MAX_COSETS) -> int | flo
     # the order is a multiple of d: it is d when w^d is freely trivial or a
     # conjugate of a relator (a^2 in Z/2 * Z/3, with no finite coset table)
     power = free_reduce(tuple(letters) * d)
-    if not power or _is_rotation_of_relator(_cyclically_reduced(power), set(S.relators)):
+    if not power or S.is_relator_power(power):
         return d
     t = S.table(max_cosets, "the order of the element")
     # the action is regular, so w's order is the length of the orbit of 1

@@ -112,18 +112,12 @@ def word_motion(w: GroupWord):
     P = w.group
     if P is None or type(P).__name__ != "Presentation":
         raise LanguageError("this word does not belong to a braid group, so it has no motion")
-    gens = P.generators
-    from ..motion import Motion
-    if P.graph is None or any(g.motion is None for g in gens):
+    from ..word_problem import has_motions, loop_of
+    if not has_motions(P):
         raise LanguageError("the generators of this group carry no motions")
-    base = P.base if P.base is not None else (gens[0].motion.start if gens else None)
-    if base is None:
+    if P.base is None and not P.generators:
         raise LanguageError("the group has no base configuration")
-    m = Motion(P.graph, base, (), P.ordered)
-    for x in w.letters:
-        g = gens[abs(x) - 1].motion
-        m = m * (g if x > 0 else g.inverse())
-    return m
+    return loop_of(P, w.letters)
 
 
 _EDGE_NUMBERS = None
@@ -900,9 +894,9 @@ def quotient(P, rels):
         letters.append(list(r.letters))
     old = [list(r.letters) for r in P.relators]
     gens = P.generators
-    if P.graph is not None and gens and all(g.motion is not None for g in gens):
-        from ..homotopy import is_null_homotopic
-        if all(is_null_homotopic(word_motion(gw(P, w))) for w in letters):
+    from ..word_problem import has_motions, words_equal
+    if gens and has_motions(P):
+        if all(words_equal(P, w, ()) for w in letters):  # through the motions
             Q = Presentation(gens, old + letters, graph=P.graph, robots=P.robots,
                              ordered=P.ordered, base=P.base, rewriter=P.rewriter,
                              trace=P.trace, method=P.method, notes=P.notes)
