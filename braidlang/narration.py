@@ -43,7 +43,7 @@ from .graph import Graph
 from .homotopy import Pile
 from .motion import Motion
 from .presentation import Generator
-from .words import free_reduce  # homotopy of a walk rel its ends: cancel x, -x
+from .words import cyclic_split, free_reduce  # homotopy of a walk rel its ends: cancel x, -x
 
 LIMIT = 200  # characters of narration before the origin
 
@@ -51,20 +51,6 @@ Letter = int  # +-(edge index + 1), as in motion.py
 
 
 # ---------------------------------------------------------------- free words
-def cyclic_split(word: Sequence[Letter]) -> tuple[list[Letter], list[Letter]]:
-    """``(tail, core)`` with a reduced closed word = tail + core + tail^-1 and
-    core cyclically reduced.
-
-    >>> cyclic_split([1, 2, 3, -1])
-    ([1], [2, 3])
-    """
-    w = list(word)
-    i = 0
-    while 2 * i + 1 < len(w) and w[i] == -w[len(w) - 1 - i]:
-        i += 1
-    return w[:i], w[i:len(w) - i]
-
-
 def primitive_root(word: Sequence[Letter]) -> tuple[list[Letter], int]:
     """``(root, k)`` with ``word == root * k`` and k as large as possible.
 

@@ -63,18 +63,27 @@ def join_reduced(words: Iterable[Sequence[int]]) -> list[int]:
     return out
 
 
+def cyclic_split(word: Sequence[int]) -> tuple[list[int], list[int]]:
+    """``(tail, core)`` with a freely reduced word = tail + core + tail^-1 and
+    core cyclically reduced.
+
+    >>> cyclic_split([1, 2, 3, -1])
+    ([1], [2, 3])
+    """
+    w = list(word)
+    i = 0
+    while 2 * i + 1 < len(w) and w[i] == -w[len(w) - 1 - i]:
+        i += 1
+    return w[:i], w[i:len(w) - i]
+
+
 def cyclic_reduce(letters: Sequence[int]) -> list[int]:
     """Freely and cyclically reduce: strip ``x ... x^-1`` from the two ends.
 
     >>> cyclic_reduce([2, 1, 3, -2])
     [1, 3]
     """
-    w = free_reduce(letters)
-    i, j = 0, len(w) - 1
-    while i < j and w[i] == -w[j]:
-        i += 1
-        j -= 1
-    return w[i:j + 1]
+    return cyclic_split(free_reduce(letters))[1]
 
 
 def least_rotation(w: Sequence[int]) -> int:

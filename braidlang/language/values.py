@@ -287,15 +287,13 @@ class GroupWord:
         >>> GroupWord((1, 2, -1), None, ["a", "b"]) ** 3
         a*b^3*a^-1
         """
-        base = free_reduce(self.letters if k >= 0 else self.inverse().letters)
+        from ..words import cyclic_split
+        u, c = cyclic_split(free_reduce(self.letters if k >= 0 else self.inverse().letters))
+        u, c = tuple(u), tuple(c)
         n = abs(k)
-        i = 0
-        while 2 * i + 1 < len(base) and base[i] == -base[-1 - i]:
-            i += 1
-        u, c = base[:i], base[i:len(base) - i]
         if n == 0 or not c:
             return GroupWord((), self.group, self.names)
-        size = 2 * i + len(c) * n
+        size = 2 * len(u) + len(c) * n
         if size > MAX_WORD_LETTERS:
             raise ValueError(f"the power would be a word of {size} letters; words are kept letter "
                              f"by letter, at most {MAX_WORD_LETTERS} of them")
