@@ -78,22 +78,30 @@ class InterruptWatch:
 
     Inside the ``with`` block SIGINT still raises KeyboardInterrupt, and
     ``hit`` records that it happened: the command line exits 130 then.
+    With ``chain`` (a watch inside another one, as a transcript run by the
+    command line) the handler it replaces is called too, so the outer watch
+    sees the Ctrl-C as well, and a SIGINT that was ignored stays ignored.
     """
 
-    def __init__(self) -> None:
+    def __init__(self, chain: bool = False) -> None:
         self.hit = False
+        self.chain = chain
 
     def __enter__(self):
         import signal
 
         def handler(signum, frame):
             self.hit = True
+            if self.chain and callable(self.old) and self.old is not handler:
+                self.old(signum, frame)
             signal.default_int_handler(signum, frame)
 
         try:
             self.old = signal.signal(signal.SIGINT, handler)
         except ValueError:  # not in the main thread
             self.old = None
+        if self.chain and self.old is signal.SIG_IGN:  # a background job: keep it so
+            signal.signal(signal.SIGINT, signal.SIG_IGN)
         return self
 
     def __exit__(self, *exc):

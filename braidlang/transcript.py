@@ -36,7 +36,7 @@ import os
 import sys
 from dataclasses import dataclass, field
 
-from .repl import OutputTracker, evaluate, is_quit, quit_requested
+from .repl import InterruptWatch, OutputTracker, evaluate, is_quit, quit_requested
 
 PROMPT_MARK = "brd>"
 CONT_MARK = ">"
@@ -186,7 +186,7 @@ def run_transcript_text(text: str, path: str = "<transcript>", session=None, *,
     replacements: list[tuple[int, int, list[str]]] = []
     ran = 0  # the inputs compared (not those after a quit;)
     used = 0  # evaluation steps of the inputs so far (for max_steps)
-    with _InterruptWatch() as watch:
+    with InterruptWatch(chain=True) as watch:  # a Ctrl-C also reaches the caller's watch
         for block in blocks:
             if is_quit(block.source):
                 break
@@ -224,40 +224,6 @@ def run_transcript_text(text: str, path: str = "<transcript>", session=None, *,
             fromfile=path, tofile=f"{path} (actual)"))
     actual = "\n".join(actual_lines) + ("\n" if actual_lines else "")
     return TranscriptResult(path, not failures, diff, ran, failures, actual, steps=used)
-
-
-class _InterruptWatch:
-    """Note a Ctrl-C that the session turns into an ``interrupted`` error, and
-    pass it on to the handler it replaces (the command line's own watch, which
-    then exits 130), unlike :class:`braidlang.repl.InterruptWatch`."""
-
-    def __init__(self) -> None:
-        self.hit = False
-        self.old = None
-
-    def __enter__(self):
-        import signal
-
-        def handler(signum, frame):
-            self.hit = True
-            if callable(self.old) and self.old is not handler:
-                self.old(signum, frame)
-            signal.default_int_handler(signum, frame)
-
-        try:
-            self.old = signal.signal(signal.SIGINT, handler)
-        except ValueError:  # not in the main thread: no signals here
-            self.old = None
-        if self.old is signal.SIG_IGN:  # Ctrl-C is ignored here (a background job): keep it so
-            signal.signal(signal.SIGINT, signal.SIG_IGN)
-        return self
-
-    def __exit__(self, *exc):
-        import signal
-
-        if self.old is not None:
-            signal.signal(signal.SIGINT, self.old)
-        return False
 
 
 class TranscriptLimitError(ValueError):
