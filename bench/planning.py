@@ -5,6 +5,7 @@
     python bench/planning.py --ordered      # ordered robots too
     python bench/planning.py --crowded      # ordered robots with 1-3 free vertices
     python bench/planning.py --crowded --rows "grid 50x50,tree 500"   # some rows only
+    python bench/planning.py --makespan     # rounds of simultaneous moves (braidlang.schedule)
 
 Graphs: random trees, square grids and random sparse graphs (l ~ 1.5 |V|)
 with l edges; start and goal are random configurations of n robots.  The
@@ -155,12 +156,36 @@ def crowded(only: list[str] | None = None) -> None:
             print(f"{name:11s} {G.num_vertices:4d} {m:4d} {kind:>4s} {secs:7.2f}  {res}", flush=True)
 
 
+def makespan(methods) -> None:
+    """The plans as parallel schedules: rounds against moves and against the
+    floor ``makespan_lower_bound`` (the bottleneck assignment of distances)."""
+    from braidlang.planning import makespan_lower_bound
+    from braidlang.schedule import schedule
+    print(f"{'family':7s} {'edges':>7s} {'n':>5s} {'method':8s} {'moves':>8s} {'rounds':>7s} "
+          f"{'floor':>6s} {'rounds/floor':>12s} {'schedule cpu s':>14s}")
+    for family in ("tree", "grid", "sparse"):
+        for l, n in ((1000, 10), (1000, 100), (10000, 100), (10000, 1000)):
+            G = FAMILIES[family](l, 0)
+            rng = random.Random(1)
+            start, goal = rng.sample(G.vertices, n), rng.sample(G.vertices, n)
+            floor = makespan_lower_bound(G, start, goal)
+            for method in methods:
+                m = plan_motion(G, start, goal, method=method)
+                c = time.process_time()
+                S = schedule(m)
+                cpu = time.process_time() - c
+                print(f"{family:7s} {G.num_edges:7d} {n:5d} {method:8s} {len(m):8d} {S.makespan:7d} "
+                      f"{floor:6d} {S.makespan / max(floor, 1):12.2f} {cpu:14.3f}", flush=True)
+
+
 def main(argv=None) -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--quick", action="store_true", help="a small subset")
     ap.add_argument("--ordered", action="store_true", help="ordered robots (robot i to goal[i])")
     ap.add_argument("--crowded", action="store_true",
                     help="ordered robots on crowded graphs (1-3 free vertices): the exact decision")
+    ap.add_argument("--makespan", action="store_true",
+                    help="the plans as rounds of simultaneous moves, against the makespan floor")
     ap.add_argument("--rows", default="",
                     help="with --crowded: only the graphs whose names start with these (comma separated)")
     ap.add_argument("--methods", default="optimal,kurlin")
@@ -172,6 +197,9 @@ def main(argv=None) -> None:
         crowded([x for x in args.rows.split(",") if x] or None)
         return
     methods = args.methods.split(",")
+    if args.makespan:
+        makespan(methods)
+        return
     if args.quick:
         sizes = [(1000, 10), (1000, 100), (10000, 100), (100000, 10), (100000, 1000)]
     else:

@@ -34,7 +34,8 @@ from typing import Iterable, Sequence
 import numpy as np
 import scipy.sparse as sp
 from scipy.optimize import linear_sum_assignment
-from scipy.sparse.csgraph import breadth_first_order, connected_components, dijkstra, shortest_path
+from scipy.sparse.csgraph import (breadth_first_order, connected_components, dijkstra,
+                                  maximum_bipartite_matching, shortest_path)
 
 from .blockcut import _adjacency_from_arrays, extreme_in_component, extreme_mask, mask_adjacency
 from .english import counted
@@ -466,6 +467,51 @@ def ordered_lower_bound(G: Graph, start: Iterable, goal: Iterable) -> int:
                                     "it lies in another component")
             total += int(d)
     return total
+
+
+def makespan_lower_bound(G: Graph, start: Iterable, goal: Iterable, ordered: bool = False) -> int:
+    """No motion from ``start`` to ``goal`` runs in fewer rounds of simultaneous
+    moves (:mod:`braidlang.schedule`) than this: each robot moves at most one
+    edge a round, so some robot needs as many rounds as its distance to the goal
+    it takes.  Ordered: the largest ``d(start[i], goal[i])``; unordered: the
+    smallest, over the ways of assigning the goals to the robots, of the largest
+    distance (a bottleneck matching; a robot already on a goal vertex may still
+    be better sent elsewhere, so no position is matched to itself in advance).
+
+    >>> from braidlang.families import path_graph
+    >>> makespan_lower_bound(path_graph(6), ["1", "2"], ["5", "6"])
+    4
+    >>> makespan_lower_bound(path_graph(3), ["1", "2"], ["2", "3"], ordered=True)
+    1
+    """
+    net, S, T = _check_problem(G, start, goal)
+    if ordered:
+        worst = 0
+        for i, (s, t) in enumerate(zip(S, T)):
+            if s != t:
+                d = _bfs(net.A, s)[0][t]
+                if not np.isfinite(d):
+                    raise PlanningError(f"robot {i + 1} cannot reach {G.name(t)!r}: "
+                                        "it lies in another component")
+                worst = max(worst, int(d))
+        return worst
+    worst = 0
+    for c in sorted(set(int(net.labels[s]) for s in S)):
+        Sc = [s for s in S if net.labels[s] == c]
+        Tc = np.asarray([t for t in T if net.labels[t] == c])
+        D = np.array([_bfs_to(net.A, s, Tc) for s in Sc])
+        # the least threshold with a perfect matching among pairs within it
+        values = np.unique(D)
+        lo, hi = 0, len(values) - 1
+        while lo < hi:
+            mid = (lo + hi) // 2
+            full = maximum_bipartite_matching(sp.csr_matrix(D <= values[mid]), perm_type="column")
+            if (full >= 0).all():
+                hi = mid
+            else:
+                lo = mid + 1
+        worst = max(worst, int(values[lo]))
+    return worst
 
 
 def plan_ordered_motion(G: Graph, start: Iterable, goal: Iterable, method: str = "optimal", *,

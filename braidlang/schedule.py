@@ -1,0 +1,150 @@
+"""Parallel schedules: a motion run as rounds of simultaneous moves.
+
+A motion moves one robot per step.  Robots on a real floor move at once, and
+the cube complex ``UD(G, n)`` says exactly when they may: k robots can move in
+one round along k edges whose closures are pairwise disjoint (a k-cube,
+MATH.md section 1) -- no two robots on one edge, no robot entering a vertex
+another one leaves in the same round.  Two consecutive steps along such edges
+can be swapped (a square of the complex), so every motion obtained from this
+one by such swaps is homotopic to it (MATH.md section 6).
+
+:func:`schedule` packs each step into the earliest round after every earlier
+step whose edge touches its own: the Cartier-Foata normal form of the motion's
+step sequence, the shortest schedule among all reorderings of its steps by
+those swaps.  It does not look for a different motion: the fewest rounds over
+*all* motions between two configurations is a multi-robot path-finding
+problem, hard in general; :func:`braidlang.planning.makespan_lower_bound`
+gives a floor to compare with.
+
+>>> from braidlang.graph import Graph
+>>> from braidlang.motion import Motion
+>>> P = Graph.segment("a", "b", "c", "d", "e")
+>>> m = Motion.from_configs(P, [["a", "d"], ["a", "e"], ["b", "e"], ["c", "e"]])
+>>> S = schedule(m)
+>>> S.makespan, len(m)
+(2, 3)
+>>> print(S.describe())
+round 1: robot at d moves along edge 3 to e; robot at a moves along edge 0 to b
+round 2: robot at b moves along edge 1 to c
+"""
+from __future__ import annotations
+
+from typing import Iterator
+
+from .english import configuration, counted
+from .motion import Motion
+
+
+class Schedule:
+    """A motion's steps grouped into rounds; the robots of a round move at once.
+
+    ``rounds[i]`` lists the steps of round i + 1 as ``(robot, tail, head,
+    edge)`` (vertex and edge indices, robots numbered as in
+    :meth:`Motion.steps`), in the order the motion takes them.
+    """
+
+    __slots__ = ("motion", "rounds", "_positions")
+
+    def __init__(self, motion: Motion, positions: list[list[int]]):
+        self.motion = motion
+        # positions[i]: the places in motion.word of round i + 1's steps; the
+        # letters keep the direction a loop edge is run in, which steps() drops
+        self._positions = positions
+        steps = list(motion.steps())
+        self.rounds: list[list[tuple[int, int, int, int]]] = [[steps[j] for j in rnd]
+                                                              for rnd in positions]
+
+    @property
+    def makespan(self) -> int:
+        """The number of rounds."""
+        return len(self.rounds)
+
+    @property
+    def robots(self) -> int:
+        return self.motion.robots
+
+    def __len__(self) -> int:
+        return len(self.rounds)
+
+    def config_indices(self) -> Iterator[tuple[int, ...]]:
+        """The configuration before the first round and after each round (vertex
+        indices; sorted for unordered robots, robot by robot for ordered ones)."""
+        pos = list(self.motion.start_idx)
+        yield tuple(pos) if self.motion.ordered else tuple(sorted(pos))
+        for rnd in self.rounds:
+            for r, _, b, _ in rnd:
+                pos[r] = b
+            yield tuple(pos) if self.motion.ordered else tuple(sorted(pos))
+
+    @property
+    def configs(self) -> list[tuple[str, ...]]:
+        """The configurations between rounds, by vertex name (``makespan + 1`` of them)."""
+        names = self.motion.graph.vertices
+        return [tuple(names[i] for i in c) for c in self.config_indices()]
+
+    def to_motion(self) -> Motion:
+        """The schedule run one step at a time, round by round: a motion with
+        the same ends, homotopic to the scheduled one."""
+        m = self.motion
+        word = tuple(m.word[j] for rnd in self._positions for j in rnd)
+        return Motion.trusted(m.graph, m.start_idx, word, m.ordered)
+
+    def describe(self, limit: int | None = None, *, edge_base: int = 0) -> str:
+        """One line per round, e.g. ``round 2: robot at b moves along edge 1 to c``;
+        edges numbered from ``edge_base`` as in :meth:`Motion.describe`."""
+        g = self.motion.graph
+        lines = []
+        for i, rnd in enumerate(self.rounds):
+            if limit is not None and i >= limit:
+                lines.append(f"... ({counted(len(self.rounds) - limit, 'more round')})")
+                break
+            moves = []
+            for r, a, b, k in rnd:
+                who = f"robot {r + 1} at {g.name(a)}" if self.motion.ordered else f"robot at {g.name(a)}"
+                moves.append(f"{who} runs around loop edge {k + edge_base}" if a == b
+                             else f"{who} moves along edge {k + edge_base} to {g.name(b)}")
+            lines.append(f"round {i + 1}: " + "; ".join(moves))
+        return "\n".join(lines) if lines else f"the robots stay at {configuration(self.motion.start)}"
+
+    def to_json(self) -> dict:
+        """``{"start": [...], "rounds": [[{"robot", "from", "to", "edge"}, ...], ...]}``
+        by vertex name, robots numbered from 1 as in ``describe``."""
+        g = self.motion.graph
+        return {"start": list(self.motion.start),
+                "rounds": [[{"robot": r + 1, "from": g.name(a), "to": g.name(b), "edge": k}
+                            for r, a, b, k in rnd] for rnd in self.rounds]}
+
+    def __repr__(self) -> str:
+        return (f"<schedule of {counted(self.robots, 'robot')} in "
+                f"{counted(self.makespan, 'round')} ({counted(len(self.motion), 'move')})>")
+
+
+def schedule(motion: Motion) -> Schedule:
+    """The motion as the fewest rounds its steps can be packed into (see the module).
+
+    A step's round is one more than the latest round of an earlier step whose
+    edge shares an end with its edge: those are the steps it cannot be swapped
+    past (the same robot's earlier steps among them).  Steps in one round then
+    use edges with pairwise disjoint closures, a cube of the configuration space.
+
+    Two robots walking down a path one behind the other: eight moves, five
+    rounds (the follower cannot enter a vertex in the round it is vacated).
+
+    >>> from braidlang.families import path_graph
+    >>> from braidlang.planning import plan_motion
+    >>> m = plan_motion(path_graph(6), ["1", "2"], ["5", "6"])
+    >>> len(m), schedule(m).makespan, schedule(m).configs[1]
+    (8, 5, ('1', '3'))
+    """
+    g = motion.graph
+    last = [0] * g.num_vertices  # latest round of a step with an end at this vertex
+    rounds: list[list[int]] = []
+    ends = g.ends
+    for j, x in enumerate(motion.word):
+        a, b = ends[abs(x) - 1]
+        r = max(last[a], last[b]) + 1
+        last[a] = last[b] = r
+        if r > len(rounds):
+            rounds.append([])
+        rounds[r - 1].append(j)
+    return Schedule(motion, rounds)
