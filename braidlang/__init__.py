@@ -22,7 +22,9 @@ _EXPORTS = {
     "Word": "words", "Presentation": "presentation", "Generator": "presentation",
     "plan_motion": "planning", "PlanningError": "planning",
     "is_null_homotopic": "homotopy", "are_homotopic": "homotopy", "normal_form": "homotopy",
-    "braid_group": "groups", "pure_braid_group": "groups",
+    "braid_group": "groups", "pure_braid_group": "groups", "BraidGroupError": "groups",
+    "PresentationError": "presentation", "UndecidedError": "word_problem",
+    "InterchangeError": "interchange",
     "Session": "session", "BraidlangError": "errors",
 }
 

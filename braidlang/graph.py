@@ -15,7 +15,7 @@ import operator
 from collections import Counter
 from dataclasses import dataclass
 from numbers import Integral
-from typing import Iterable, Sequence
+from typing import Iterable, Iterator, Sequence
 
 import networkx as nx
 
@@ -59,20 +59,115 @@ def subdivision_names(k: int, pieces: int, taken: set[str]) -> list[str]:
     return out
 
 
+def _networkx_parts(g: nx.Graph) -> tuple[list[str], list[tuple[str, str]]]:
+    """The vertex names and edges of a networkx graph (see :meth:`Graph.from_networkx`)."""
+    verts = [str(v) for v in g.nodes]
+    if len(set(verts)) != len(verts):
+        seen: dict[str, object] = {}
+        for v in g.nodes:
+            if str(v) in seen:
+                raise GraphError(f"the networkx nodes {seen[str(v)]!r} and {v!r} would both be "
+                                 f"the vertex {str(v)!r}: rename one (nx.relabel_nodes)")
+            seen[str(v)] = v
+    data = list(g.edges(data=True))
+    idx = [d.get("index") for _, _, d in data]
+    if (data and all(isinstance(i, int) and not isinstance(i, bool) for i in idx)
+            and sorted(idx) == list(range(len(data)))
+            and all(d.get("tail") in (u, v) for u, v, d in data)):
+        edges: list = [None] * len(data)
+        for (u, v, d), i in zip(data, idx):
+            a, b = (u, v) if d["tail"] == u else (v, u)
+            edges[i] = (str(a), str(b))
+    elif g.is_directed():
+        # as g.to_undirected() has it: u -> v and v -> u (with the same key in
+        # a multigraph) are one edge, directed as the first
+        arcs = g.edges(keys=True) if g.is_multigraph() else ((u, v, 0) for u, v in g.edges())
+        seen: set = set()
+        edges = []
+        for u, v, k in arcs:
+            if (v, u, k) in seen:
+                continue
+            seen.add((u, v, k))
+            edges.append((str(u), str(v)))
+    else:
+        edges = [(str(u), str(v)) for u, v, _ in data]
+    return verts, edges
+
+
+def _no_edges(edges) -> bool:
+    """Whether ``edges`` is the empty list or tuple (a numpy array is not
+    compared with ``==``: that is elementwise)."""
+    return isinstance(edges, (tuple, list)) and not edges
+
+
+def _excerpt_pairs(pairs: Sequence) -> str:
+    """The first few of a list of pairs, for a message."""
+    shown = ", ".join(repr(tuple(p)) for p in pairs[:3])
+    return shown + (", ..." if len(pairs) > 3 else "")
+
+
+def require_graph(value: object, who: str) -> "Graph":
+    """``value`` if it is a braidlang :class:`Graph`, else a TypeError saying
+    how to make one (a networkx graph is named as such: both classes are
+    called Graph).
+
+    >>> require_graph(nx.path_graph(2), "braid_group")
+    Traceback (most recent call last):
+    ...
+    TypeError: braid_group takes a braidlang Graph, not a networkx Graph: make one with Graph(g) (the same as Graph.from_networkx(g); vertex names are the nodes as strings)
+    """
+    if isinstance(value, Graph):
+        return value
+    if isinstance(value, nx.Graph):
+        raise TypeError(f"{who} takes a braidlang Graph, not a networkx {type(value).__name__}: "
+                        "make one with Graph(g) (the same as Graph.from_networkx(g); vertex "
+                        "names are the nodes as strings)")
+    raise TypeError(f"{who} takes a braidlang Graph, not {type(value).__name__}")
+
+
 class Graph:
     """An immutable multigraph with named vertices and indexed, directed edges.
 
     >>> G = Graph.from_edges(["a", "v", "b", "c"], [("a", "v"), ("v", "b"), ("v", "c")])
     >>> G.num_vertices, G.num_edges, G.essential_vertices()
     (4, 3, ['v'])
+
+    ``Graph(g)`` of a networkx graph g is :meth:`from_networkx` (as
+    ``nx.Graph(g)`` and SageMath's ``Graph(g)`` copy a graph):
+
+    >>> Graph(nx.petersen_graph())
+    <graph with 10 vertices and 15 edges>
     """
 
     __slots__ = ("vertices", "edges", "steps", "ends", "incident", "_index",
                  "origin", "parent", "_cache")
 
-    def __init__(self, vertices: Iterable[str], edges: Iterable[Sequence[str]] = (),
+    def __init__(self, vertices: "Iterable[str] | nx.Graph | Graph",
+                 edges: Iterable[Sequence[str]] = (),
                  steps: Iterable[Step] | None = None, *, origin: Sequence[int] | None = None,
                  parent: "Graph | None" = None):
+        grown = None
+        if isinstance(vertices, (nx.Graph, Graph)):
+            # Graph(g) copies a graph, as nx.Graph(g) and SageMath's Graph(g) do;
+            # iterating g would give its vertices alone, a graph without edges
+            if not _no_edges(edges) or steps is not None or origin is not None or parent is not None:
+                raise GraphError("Graph(g) copies a graph g whole: give no edges (or steps) with it")
+            if isinstance(vertices, Graph):  # all of it: history, and parent of a subdivision
+                g = vertices
+                vertices, edges, steps, origin, parent = g.vertices, g.edges, g.steps, g.origin, g.parent
+                grown = g._cache.get("base")  # the graph it was grown from (engine order)
+            else:
+                vertices, edges = _networkx_parts(vertices)
+        elif not isinstance(vertices, (str, bytes)):  # "abcde" is five vertices (tests use it)
+            vertices = list(vertices)
+            if (vertices and _no_edges(edges) and steps is None
+                    and all(isinstance(v, (tuple, list)) and len(v) == 2 for v in vertices)):
+                # nx.Graph([(1, 2), (2, 3)]) is a graph with two edges; here
+                # it was three vertices named "(1, 2)", ... and no edge
+                raise GraphError(f"Graph(vertices, edges) takes the vertices first, but "
+                                 f"{_excerpt_pairs(vertices)} are pairs and no edges are given: "
+                                 "for an edge list give the vertices too, Graph(vertices, edges), "
+                                 "or make a networkx graph and pass it, Graph(nx.MultiGraph(edges))")
         verts = tuple(str(v) for v in vertices)
         index: dict[str, int] = {}
         for i, v in enumerate(verts):
@@ -106,6 +201,8 @@ class Graph:
         self.origin: tuple[int, ...] | None = tuple(origin) if origin is not None else None
         self.parent = parent
         self._cache: dict = {}
+        if grown is not None:
+            self._cache["base"] = grown
 
     # ----------------------------------------------------------------- basics
     @classmethod
@@ -124,8 +221,19 @@ class Graph:
     def __len__(self) -> int:
         return len(self.vertices)
 
+    def __iter__(self) -> Iterator[str]:
+        """The vertex names, as iterating a networkx graph gives its nodes."""
+        return iter(self.vertices)
+
     def __contains__(self, v: object) -> bool:
-        return v in self._index
+        """Whether v names a vertex: a name, or a networkx node such as
+        ``(0, 1)`` by its string, as :meth:`index` reads it (an integer is
+        an index there, so it is no name here)."""
+        if isinstance(v, str):
+            return v in self._index
+        if isinstance(v, (Integral, bool)) or getattr(type(v), "__hash__", None) is None:
+            return False
+        return str(v) in self._index
 
     def __eq__(self, other: object) -> bool:
         return (isinstance(other, Graph) and self.vertices == other.vertices
@@ -190,6 +298,8 @@ class Graph:
             a, b = self.ends[k]
             out.append(self.vertices[b if a == i else a])
         return out
+
+    neighbors = neighbours  # networkx's spelling
 
     def other_end(self, k: int, i: int) -> int:
         """The endpoint of edge k that is not vertex index i (i itself for a loop)."""
@@ -406,14 +516,14 @@ class Graph:
         ('a', 'b', 'e0.1', 'e0.2')
         """
         m = len(self.edges)
-        if isinstance(pieces, int) and not isinstance(pieces, bool):
-            counts = [pieces] * m
+        if isinstance(pieces, Integral) and not isinstance(pieces, bool):  # numpy's too
+            counts = [int(pieces)] * m
         elif isinstance(pieces, dict):
             unknown = sorted((k for k in pieces if not (isinstance(k, int) and 0 <= k < m)), key=repr)
             if unknown:
                 raise GraphError(f"subdivide: no edge {unknown[0]!r}: edges are numbered 0..{m - 1}")
             counts = [pieces.get(k, 1) for k in range(m)]
-        elif isinstance(pieces, (list, tuple)):
+        elif isinstance(pieces, (list, tuple)) or hasattr(pieces, "__array__"):  # numpy arrays too
             counts = list(pieces)
         else:
             raise GraphError("subdivide: give a number of pieces for every edge, a list of one "
@@ -421,10 +531,11 @@ class Graph:
         if len(counts) != m:
             raise GraphError(f"subdivide: give one number of pieces per edge ({m}), not {len(counts)}")
         nonint = next((k for k, c in enumerate(counts)
-                       if isinstance(c, bool) or not isinstance(c, int)), None)
+                       if isinstance(c, bool) or not isinstance(c, Integral)), None)
         if nonint is not None:
             raise GraphError(f"subdivide: the number of pieces of edge {nonint} must be an "
                              f"integer, not {counts[nonint]!r}")
+        counts = [int(c) for c in counts]
         bad = next((k for k, c in enumerate(counts) if c < 1), None)
         if bad is not None:
             raise GraphError(f"subdivide: each edge needs a number of pieces >= 1, "
@@ -555,28 +666,28 @@ class Graph:
 
     @classmethod
     def from_networkx(cls, g: nx.Graph) -> "Graph":
-        """From any networkx graph; vertex names become strings, edges keep
-        networkx's order.  A graph made by :meth:`to_networkx` (every edge with
-        its ``index`` and ``tail``) comes back with its edge order and
-        directions.
+        """From any networkx graph (``Graph(g)`` does the same); vertex names
+        are the nodes as strings (``str((0, 1))`` is ``"(0, 1)"``, and a
+        configuration may name a vertex by its node: ``(0, 1)``, but an
+        integer is a vertex *index*, see :meth:`index`), in networkx's node
+        order; edges keep networkx's order.  A multigraph's parallel edges and
+        loops are kept.  Robots move both ways along every edge, so a
+        directed graph is taken as ``g.to_undirected()`` takes it: arcs
+        ``u -> v`` and ``v -> u`` (with the same key, in a multigraph) are
+        one edge, stored in the direction of the first.  Node and edge
+        attributes are not kept.  A graph made by :meth:`to_networkx` (every
+        edge with its ``index`` and ``tail``) comes back with its edge order
+        and directions.
 
         >>> G = Graph.from_edges(["a", "b", "c"], [("b", "a"), ("a", "c"), ("c", "b"), ("a", "b")])
         >>> Graph.from_networkx(G.to_networkx()) == G
         True
+        >>> Graph.from_networkx(nx.grid_2d_graph(2, 2)).vertices[:2]
+        ('(0, 0)', '(0, 1)')
         """
-        verts = [str(v) for v in g.nodes]
-        data = list(g.edges(data=True))
-        idx = [d.get("index") for _, _, d in data]
-        if (data and all(isinstance(i, int) and not isinstance(i, bool) for i in idx)
-                and sorted(idx) == list(range(len(data)))
-                and all(d.get("tail") in (u, v) for u, v, d in data)):
-            edges = [None] * len(data)
-            for (u, v, d), i in zip(data, idx):
-                a, b = (u, v) if d["tail"] == u else (v, u)
-                edges[i] = (str(a), str(b))
-        else:
-            edges = [(str(u), str(v)) for u, v, _ in data]
-        return cls.from_edges(verts, edges)
+        if not isinstance(g, nx.Graph):
+            raise TypeError(f"from_networkx takes a networkx graph, not {type(g).__name__}")
+        return cls.from_edges(*_networkx_parts(g))
 
     def draw(self, path=None, config=None, **kw) -> str:
         """An SVG picture (written to ``path`` as .svg or .png when given); see ``braidlang.draw``."""

@@ -38,7 +38,7 @@ from numbers import Integral
 from typing import Iterable, Sequence
 
 from .engine import Engine, Product, SplitSub, default_order, engine_for
-from .graph import Graph
+from .graph import Graph, require_graph
 from .homotopy import Pile
 from .motion import Motion, normalize_config
 from .narration import NarratedGenerator
@@ -76,6 +76,16 @@ def braid_group(graph: Graph, n: int, discrete: bool = False, method: str = "kur
                 simplify_factors: bool = True, reduce_subdivision: bool = True) -> Presentation:
     """A presentation of ``B_n(G)`` whose generators are loops of robots.
 
+    ``graph`` is a braidlang :class:`~braidlang.graph.Graph` (for a networkx
+    graph g, ``Graph(g)``); ``n`` the number of robots.  ``discrete=False``
+    (the default) gives the topological group ``pi_1 UC(G, n)``, computed on
+    a sufficient subdivision when G needs one (then ``B.graph`` is that
+    subdivision, where the generators' motions live); ``discrete=True`` gives
+    ``pi_1 UD(G, n)`` of exactly the graph given.  ``method`` is ``"kurlin"``
+    (the paper's engine) or ``"cube"`` (the reference: spanning tree and
+    squares of the cube complex).  ``base`` is the base configuration (vertex
+    names of ``B.graph``, or vertex indices), by default the engine's.
+
     ``order`` is the construction order the engine follows (edge indices of
     ``graph``, first to last; default :func:`braidlang.engine.default_order`);
     for a topological group it is lifted to the subdivision.
@@ -96,9 +106,7 @@ def braid_group(graph: Graph, n: int, discrete: bool = False, method: str = "kur
     >>> braid_group(cycle(2), 2, discrete=True).abelian_invariants()   # both vertices occupied
     []
     """
-    if not isinstance(graph, Graph):
-        raise TypeError(f"braid_group takes a Graph, not {type(graph).__name__}")
-    n = _robots(n)
+    n = _check_call(graph, n, discrete, "braid_group")
     if method == "cube":
         from .reference import braid_group_cube, cube_presentation
         H = graph if discrete else graph.smallest_subdivision(n)
@@ -119,7 +127,56 @@ def braid_group(graph: Graph, n: int, discrete: bool = False, method: str = "kur
     K = smap.small
     kbase = smap.psi_config(ubase) if ubase is not None else None
     P = _engine_presentation(K, n, _order_on(K, order), kbase, simplify_factors, notes)
-    return _narrated(smap.carry(P, base=ubase))
+    return _narrated(_carried(smap, P, ubase))
+
+
+class _Rewriter:
+    """A loop at the base as a word in the generators, by walking it through
+    the engine's top subproblem (ordered robots: robot i is robot i).  A
+    class, not a closure, so that a presentation pickles (multiprocessing
+    sends results between processes)."""
+
+    __slots__ = ("top", "ordered")
+
+    def __init__(self, top, ordered: bool):
+        self.top, self.ordered = top, ordered
+
+    def __call__(self, loop: Motion) -> Word:
+        start = tuple(enumerate(loop.start_idx)) if self.ordered else tuple(loop.start_idx)
+        w, _ = self.top.walk(start, loop.word)
+        return Word(w)
+
+
+class _CarriedRewriter:
+    """The rewriter of a presentation carried from a smaller subdivision
+    (``SubdivisionMap.carry``): compress the loop to it, rewrite there; the
+    same as the closure ``carry`` makes, but picklable."""
+
+    __slots__ = ("smap", "small")
+
+    def __init__(self, smap, small: Presentation):
+        self.smap, self.small = smap, small
+
+    def __call__(self, loop: Motion) -> Word:
+        return self.small.rewrite(self.smap.compress(loop))
+
+
+def _carried(smap, P: Presentation, base) -> Presentation:
+    """``smap.carry(P)`` with a picklable rewriter."""
+    Q = smap.carry(P, base=base)
+    Q.rewriter = _CarriedRewriter(smap, P)
+    return Q
+
+
+def _check_call(graph, n, discrete, who: str) -> int:
+    """The checks braid_group and pure_braid_group make of their arguments;
+    the number of robots as a Python int."""
+    require_graph(graph, who)
+    n = _robots(n)
+    # "yes" or "False" would be true: only a bool (or numpy's, or 0/1) says which
+    if not isinstance(discrete, bool) and discrete not in (0, 1):
+        raise TypeError(f"{who}: discrete must be True or False, not {discrete!r}")
+    return n
 
 
 def _narrated(P: Presentation) -> Presentation:
@@ -181,13 +238,9 @@ def _engine_presentation(H: Graph, n: int, order, ubase, simplify_factors: bool,
             nf_id[id(w)] = (w, start, word)
         gens.append(Generator(f"g{i + 1}", Motion.trusted(H, start, word), d))
 
-    def rewriter(loop: Motion) -> Word:
-        w, end = top.walk(tuple(loop.start_idx), loop.word)
-        return Word(w)
-
     trace = notes + _trace(E, top)
     P = Presentation(gens, top.rels, graph=H, robots=n, ordered=False,
-                     base=[H.name(i) for i in start], rewriter=rewriter, trace=trace,
+                     base=[H.name(i) for i in start], rewriter=_Rewriter(top, False), trace=trace,
                      method="kurlin", notes={"engine": E, "subproblems": len(E.subs),
                                              "order": list(E.order)})
     return P
@@ -219,9 +272,7 @@ def pure_braid_group(graph: Graph, n: int, discrete: bool = False, method: str =
     ([0], True)
     """
     from .engine import ONode, OProduct, OrderedEngine
-    if not isinstance(graph, Graph):
-        raise TypeError(f"pure_braid_group takes a Graph, not {type(graph).__name__}")
-    n = _robots(n)
+    n = _check_call(graph, n, discrete, "pure_braid_group")
     if method == "cube":
         from .reference import braid_group_cube, cube_presentation
         H = graph if discrete else graph.smallest_subdivision(n)
@@ -243,7 +294,7 @@ def pure_braid_group(graph: Graph, n: int, discrete: bool = False, method: str =
     K = smap.small
     kpos = smap.psi_config(pos, ordered=True) if pos is not None else None
     P = _ordered_presentation(K, n, _order_on(K, order), kpos, simplify_factors, notes)
-    return _narrated(smap.carry(P, base=pos))
+    return _narrated(_carried(smap, P, pos))
 
 
 def _ordered_presentation(H: Graph, n: int, order, pos, simplify_factors: bool,
@@ -268,15 +319,11 @@ def _ordered_presentation(H: Graph, n: int, order, pos, simplify_factors: bool,
             word = Pile(H).extend(word).normal_form()
         gens.append(Generator(f"g{i + 1}", Motion.trusted(H, spos, tuple(word), ordered=True), d))
 
-    def rewriter(loop: Motion) -> Word:
-        w, _ = top.walk(tuple(enumerate(loop.start_idx)), loop.word)
-        return Word(w)
-
     trace = notes + [f"OD(G, {n}) has {ncomp} component{'s' if ncomp != 1 else ''}; "
                      f"the base configuration's: {', '.join(H.name(w) for w in spos)}"]
     trace += _otrace(E, top)
     return Presentation(gens, top.rels, graph=H, robots=n, ordered=True,
-                        base=[H.name(w) for w in spos], rewriter=rewriter, trace=trace,
+                        base=[H.name(w) for w in spos], rewriter=_Rewriter(top, True), trace=trace,
                         method="kurlin", notes={"engine": E, "subproblems": len(E.osubs),
                                                 "components": ncomp, "order": list(E.order)})
 
@@ -341,7 +388,12 @@ def _check_fits(H: Graph, n: int, space: str) -> None:
 
 def _base_indices(H: Graph, base: Iterable, n: int, ordered: bool = False) -> tuple[int, ...]:
     """The base configuration as vertex indices of H, with n robots."""
-    pos = normalize_config(H, base, ordered=ordered)
+    from .graph import GraphError
+    from .motion import MotionError
+    try:
+        pos = normalize_config(H, base, ordered=ordered)
+    except (GraphError, MotionError) as e:  # say which argument: base, not the graph or n
+        raise type(e)(f"the base configuration: {e}") from None
     if len(pos) != n:
         raise BraidGroupError(f"the base configuration has {counted(len(pos), 'robot')}, not {n}")
     return pos
@@ -527,6 +579,8 @@ def components(graph: Graph, n: int, ordered: bool = True, discrete: bool = True
     [('1', '2')]
     """
     from .engine import OrderedEngine, _distributions
+    require_graph(graph, "components")
+    n = _robots(n)
     H = graph if discrete else graph.smallest_subdivision(n)
     if n > H.num_vertices:
         return []
@@ -615,7 +669,7 @@ def pure_index_check(graph: Graph, n: int, discrete: bool = True, max_cosets: in
     from math import factorial
     from .configuration_space import ConfigurationSpace
     from .word_problem import sympy_fp_group
-    if not graph.is_connected():
+    if not require_graph(graph, "pure_index_check").is_connected():
         raise BraidGroupError("pure_index_check needs a connected graph")
     B = braid_group(graph, n, discrete=discrete).simplified()
     H = B.graph

@@ -16,7 +16,9 @@ Three formats, told apart by their ``"format"`` key (INTERFACES.md):
 - ``braidlang-presentation/1``: ``Presentation.to_json``, with the full graph
   document in ``graph`` (a superset of what INTERFACES.md requires).
 
-Documents round-trip exactly: ``to_json(from_json(d)) == d``.
+Documents round-trip exactly: ``to_json(from_json(d)) == d``.  A document
+without a ``format`` that has ``nodes`` and ``edges`` (or ``links``) is
+networkx's node-link JSON (``nx.node_link_data``), read as a graph.
 
 >>> from braidlang.graph import Graph
 >>> G = Graph.segment("a", "v", "b").add_hanging_edge("v", "c")
@@ -368,16 +370,23 @@ def to_json(value) -> dict:
         return motion_to_json(value)
     if type(value).__name__ == "Presentation":
         return presentation_to_json(value)
+    if type(value).__module__.startswith("networkx"):  # both classes are called Graph
+        raise InterchangeError(f"cannot export a networkx {type(value).__name__}: make it a "
+                               "braidlang Graph first, with Graph(g)")
     raise InterchangeError(f"cannot export {type(value).__name__}: only graphs, motions and "
                            "presentations")
 
 
 def from_json(d: dict):
-    """The value of a document, by its ``format``."""
+    """The value of a document, by its ``format``; a document without one
+    that has ``nodes`` and ``edges`` (or ``links``) is networkx's node-link
+    JSON of a graph (:func:`node_link_graph`)."""
     if not isinstance(d, dict):
         raise InterchangeError(f"a braidlang document must be a JSON object with a 'format', "
                                f"not {excerpt(d)}")
     fmt = d.get("format")
+    if fmt is None and "nodes" in d and ("edges" in d or "links" in d):
+        return node_link_graph(d)
     if fmt == GRAPH_FORMAT:
         return graph_from_json(d)
     if fmt == MOTION_FORMAT:
@@ -386,6 +395,28 @@ def from_json(d: dict):
         return presentation_from_json(d)
     raise InterchangeError(f"unknown document format {fmt!r}: expected {GRAPH_FORMAT}, "
                            f"{MOTION_FORMAT} or {PRESENTATION_FORMAT}")
+
+
+def node_link_graph(d: dict) -> Graph:
+    """The graph of networkx's node-link JSON (``nx.node_link_data(g)``,
+    with its edges under ``"edges"``, or ``"links"`` as networkx wrote
+    before 3.4), as ``Graph(nx.node_link_graph(d))``: vertex names are the
+    node ids as strings (a JSON list ``[0, 1]`` is the tuple ``(0, 1)``).
+
+    >>> import networkx as nx
+    >>> node_link_graph(nx.node_link_data(nx.path_graph(3), edges="edges")).edges
+    (('0', '1'), ('1', '2'))
+    """
+    import networkx as nx
+    key = "edges" if "edges" in d else "links"
+    try:
+        g = nx.node_link_graph(d, edges=key)
+    except (KeyError, TypeError, ValueError, nx.NetworkXError) as e:
+        raise InterchangeError(f"bad networkx node-link document: {type(e).__name__}: {e}") from None
+    try:
+        return Graph(g)
+    except GraphError as e:
+        raise InterchangeError(f"bad networkx node-link document: {e}") from None
 
 
 def dumps(value) -> str:
@@ -488,6 +519,7 @@ def _looks_like_a_path(text: str) -> bool:
 def write_edge_list(graph: Graph, path: str | os.PathLike | None = None) -> str:
     """The graph as an edge list ``u v`` per line (isolated vertices are lost,
     as in networkx); written to ``path`` when given."""
+    graph = Graph(graph) if type(graph).__module__.startswith("networkx") else graph
     bad = [v for v in graph.vertices if not v or any(c.isspace() for c in v) or "#" in v]
     if bad:
         raise InterchangeError(f"vertex names with spaces or '#' cannot go in an edge list: {bad[:3]}")

@@ -24,7 +24,7 @@ from numbers import Integral
 from typing import Iterable, Iterator, Sequence
 
 from .english import configuration, counted
-from .graph import Graph, GraphError
+from .graph import Graph, GraphError, require_graph
 
 
 class MotionError(ValueError):
@@ -58,6 +58,8 @@ def normalize_config(graph: Graph, config: Iterable, ordered: bool = False) -> t
     >>> normalize_config(path_graph(3), np.array([2, 1])), normalize_config(path_graph(3), ["3", 1])
     ((1, 2), (1, 2))
     """
+    if not isinstance(graph, Graph):  # a networkx graph has no vertex indices
+        require_graph(graph, "a motion")
     if isinstance(config, (str, bytes)):
         # "12" would be read as the robots at "1" and "2"
         raise MotionError(f"a configuration is a list of vertices, not the string {config!r} "
@@ -416,6 +418,8 @@ class Motion:
         return Motion(graph, [names[i] for i in self.start_idx], word, self.ordered, check=False)
 
     def __eq__(self, other: object) -> bool:
+        """The same start and the same steps on equal graphs (not homotopy:
+        :func:`braidlang.homotopy.are_homotopic` decides that)."""
         return (isinstance(other, Motion) and self.ordered == other.ordered
                 and self.start_idx == other.start_idx and self.word == other.word
                 and self.graph == other.graph)

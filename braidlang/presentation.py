@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
+from numbers import Integral
 from typing import Any, Callable, Iterable, Sequence
 
 from .english import configuration, counted, listing, vertices_and_edges
@@ -59,11 +60,19 @@ def normalize_relators(relators: Iterable, names: tuple[str, ...] | None = None)
         _NORMAL_ID.clear()
     get, get_id = cache.get, _NORMAL_ID.get
     for r in relators:
+        if isinstance(r, str):  # GAP-style text: "a*b*a^-1*b^-1", "Comm(a, b)"
+            if names is None:
+                raise PresentationError(f"cannot read the relator {r!r}: no generator names")
+            try:
+                r = Word.parse(r, names).letters
+            except ValueError as e:
+                raise PresentationError(f"cannot read the relator: {e}") from None
         letters = r if type(r) is tuple else (r.letters if isinstance(r, Word) else tuple(r))
         hit = get_id(id(letters))
         if hit is not None and hit[0] is letters:
             got = hit[1]
         else:
+            _check_letters(letters)  # before the lookup: (True,) == (1,) would hit
             got = get(letters)
             if got is None:  # the words kept are of Python ints, whatever came in
                 w = tuple(cyclic_reduce([int(x) for x in letters]))
@@ -83,6 +92,17 @@ def normalize_relators(relators: Iterable, names: tuple[str, ...] | None = None)
     return out
 
 
+def _check_letters(letters: tuple) -> None:
+    """A relator's letters are integers (numpy's too): int(1.5) was 1 and
+    True was generator 1, silently."""
+    if all(type(x) is int for x in letters):
+        return
+    for x in letters:
+        if isinstance(x, bool) or not isinstance(x, Integral):
+            raise PresentationError(f"a relator is a list of letters +-i for generator i "
+                                    f"(or GAP-style text), not {list(letters)!r}")
+
+
 # cyclic reductions and fingerprints of relators seen recently: the
 # presentation of a graph with one more edge repeats most relators of the
 # previous one (the engine's incremental update), and their canonical
@@ -99,13 +119,16 @@ class Presentation:
     """A finitely presented group whose generators may carry motions.
 
     ``generators`` are :class:`Generator` s or plain names; ``relators`` are
-    Words or letter sequences (letters ``+-(i+1)`` for generator i).
+    Words, letter sequences (letters ``+-(i+1)`` for generator i) or
+    GAP-style text in the generator names (``"a*b*a^-1*b^-1"``).
 
     >>> P = Presentation(["x", "y", "z"], [[1, 2, -1, -2], [3], [1, 1]])
     >>> P.num_generators, P.num_relators, [str(r) for r in P.relators]
     (3, 3, ['x*y*x^-1*y^-1', 'z', 'x^2'])
     >>> P.abelian_invariants()
     [0, 2]
+    >>> Presentation(["a", "b"], ["Comm(a, b)", "a^3"]).abelian_invariants()
+    [0, 3]
     """
 
     def __init__(self, generators: Iterable, relators: Iterable = (), *, graph=None, robots: int = 0,
@@ -170,17 +193,42 @@ class Presentation:
     def num_relators(self) -> int:
         return len(self._relators)
 
+    # SageMath's names for the same things
+    def gens(self) -> tuple[Word, ...]:
+        """The generators as words (SageMath's ``gens``; GAP's ``GeneratorsOfGroup``).
+
+        >>> Presentation(["a", "b"], [[1, 2, -1, -2]]).gens()
+        (<word a>, <word b>)
+        """
+        return tuple(Word((i + 1,), self._names) for i in range(len(self._names)))
+
+    def ngens(self) -> int:
+        """The number of generators (SageMath's ``ngens``)."""
+        return len(self._generators)
+
+    def relations(self) -> tuple[Word, ...]:
+        """The relators (SageMath's ``relations``; GAP's ``RelatorsOfFpGroup``)."""
+        return tuple(self._relators)
+
+    def order(self) -> int | float:
+        """The order of the group (SageMath's ``order``): :meth:`size`."""
+        return self.size()
+
     def motion(self, i: int):
         """The loop of generator i (0-based)."""
-        return self._generators[i].motion
+        return self._generators[self._generator_index(i)].motion
 
     def word(self, i: int) -> Word:
         """Generator i as a Word."""
+        return Word((self._generator_index(i) + 1,), self._names)
+
+    def _generator_index(self, i) -> int:
+        """i, checked to number a generator (0-based; numpy's integers too)."""
         n = len(self._names)
-        if isinstance(i, bool) or not isinstance(i, int) or not 0 <= i < n:
-            raise PresentationError(f"no generator {i!r}: the generators are numbered 0..{n - 1}"
-                                    if n else f"no generator {i!r}: there are no generators")
-        return Word((i + 1,), self._names)
+        if not isinstance(i, bool) and isinstance(i, Integral) and 0 <= i < n:
+            return int(i)
+        raise PresentationError(f"no generator {i!r}: the generators are numbered 0..{n - 1}"
+                                if n else f"no generator {i!r}: there are no generators")
 
     def index(self, name: str) -> int:
         try:
@@ -272,11 +320,14 @@ class Presentation:
         return is_abelian(self)
 
     def equal(self, a, b) -> bool:
-        """Whether two words (Words or letter sequences) are the same element:
-        through the motions for a braid group, else where decidable
-        (:mod:`braidlang.word_problem`).
+        """Whether two words (Words, letter sequences or GAP-style text such
+        as ``"g1*g2^-1"``) are the same element: through the motions for a
+        braid group, else where decidable (:mod:`braidlang.word_problem`).
+        (``==`` of two Words is equality in the free group.)
 
         >>> Presentation(["a"], [[1, 1]]).equal([1], [-1])
+        True
+        >>> Presentation(["a", "b"], [[1, 2, -1, -2]]).equal("a*b", "b*a")
         True
         """
         from .word_problem import words_equal

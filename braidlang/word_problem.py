@@ -31,6 +31,7 @@ from __future__ import annotations
 
 import math
 from fractions import Fraction
+from numbers import Integral
 from typing import Sequence
 
 from .presentation import Presentation, PresentationError
@@ -52,14 +53,23 @@ def has_motions(P: Presentation) -> bool:
 
 
 def _letters(P: Presentation, w) -> tuple[int, ...]:
+    """The letters of a word of P: a Word, a sequence of letters +-i (numpy's
+    integers too) or GAP-style text in P's generator names (``"g1*g2^-1"``;
+    iterating a string gave its characters, "'g' is not a letter")."""
+    if isinstance(w, str):
+        from .words import Word, WordSyntaxError
+        try:
+            return Word.parse(w, P.generator_names).letters
+        except WordSyntaxError as e:
+            raise PresentationError(f"cannot read the word: {e}") from None
     letters = tuple(getattr(w, "letters", w))
     n = P.num_generators
     for x in letters:
-        if isinstance(x, bool) or not isinstance(x, int) or x == 0 or abs(x) > n:
+        if isinstance(x, bool) or not isinstance(x, Integral) or x == 0 or abs(x) > n:
             raise PresentationError(f"{x!r} is not a letter of this presentation: letters are "
                                     f"+-i for a generator i in 1..{n}" if n else
                                     f"{x!r} is not a letter: the presentation has no generators")
-    return letters
+    return tuple(int(x) for x in letters)
 
 
 def loop_of(P: Presentation, letters: Sequence[int]):
@@ -321,8 +331,11 @@ def is_abelian(P: Presentation, max_cosets: int = MAX_COSETS) -> bool:
 
 
 def words_equal(P: Presentation, a, b, max_cosets: int = MAX_COSETS) -> bool:
-    """Whether two words (Words or letter sequences) are the same element.
+    """Whether two words (Words, letter sequences or GAP-style text in the
+    generator names) are the same element.
 
+    >>> words_equal(Presentation(["a", "b"], [[1, 2, -1, -2]]), "a*b", "b*a")
+    True
     >>> words_equal(Presentation(["a", "b"], []), [1, 2, -2], [1])
     True
     >>> words_equal(Presentation(["a", "b", "c"], [[1, 2, 3]]), [3], [-2, -1])   # c = (ab)^-1

@@ -17,6 +17,7 @@ g2^-1*g1*g2
 """
 from __future__ import annotations
 
+import numbers
 import operator
 import re
 from typing import Iterable, Sequence
@@ -170,6 +171,15 @@ class Word:
         if isinstance(letters, Word):
             names = names if names is not None else letters.names
             letters = letters.letters
+        elif isinstance(letters, (str, bytes)):  # its characters are no letters
+            raise TypeError(f"a Word is made from letters +-(i+1), not the text {letters!r}: "
+                            "read GAP-style text with Word.parse(text, names)")
+        letters = tuple(letters)
+        if not all(type(x) is int for x in letters):  # the common case, checked fast
+            for x in letters:  # int(1.5) was 1 and True was generator 1
+                if isinstance(x, bool) or not isinstance(x, numbers.Integral):
+                    raise TypeError(f"a word's letters are integers +-(i+1) for generator i, "
+                                    f"not {x!r}")
         self.letters: tuple[int, ...] = tuple(free_reduce(int(x) for x in letters))
         self.names: tuple[str, ...] | None = tuple(names) if names is not None else None
         self._hash: int | None = None
@@ -217,6 +227,12 @@ class Word:
             i += 1
         return Word._raw(a[:len(a) - i] + b[i:], self._names_with(other))
 
+    def __truediv__(self, other: "Word") -> "Word":
+        """GAP's ``a / b``: ``a * b^-1``."""
+        if not isinstance(other, Word):
+            return NotImplemented
+        return self * other.inverse()
+
     def inverse(self) -> "Word":
         return Word._raw(tuple(-x for x in reversed(self.letters)), self.names)
 
@@ -245,9 +261,11 @@ class Word:
         u, c = L[:i], L[i:len(L) - i]
         return Word._raw(u + c * k + tuple(-x for x in reversed(u)), self.names)
 
-    def __xor__(self, other: "Word") -> "Word":
-        """GAP's ``a^b`` for words: ``b^-1 * a * b``."""
-        return self.conjugate(other)
+    def __xor__(self, other: "Word | int") -> "Word":
+        """GAP's ``a^b``: ``b^-1 * a * b`` for a word b, the power for an
+        integer (``w ^ -1`` is the inverse; mind Python's precedence:
+        ``a * b ^ 2`` is ``(a * b) ^ 2``)."""
+        return self.__pow__(other)
 
     def conjugate(self, by: "Word") -> "Word":
         """``by^-1 * self * by`` (GAP's ``self^by``)."""
