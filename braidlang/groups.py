@@ -109,7 +109,7 @@ def braid_group(graph: Graph, n: int, discrete: bool = False, method: str = "kur
     n = _check_call(graph, n, discrete, "braid_group")
     if method == "cube":
         from .reference import braid_group_cube, cube_presentation
-        H = graph if discrete else graph.smallest_subdivision(n)
+        H = _space_graph(graph, n, discrete)
         _check_fits(H, n, "UD")
         if base is None and not H.is_connected():
             base = _default_base(H, n)  # the engine's component, not the first n vertices'
@@ -127,7 +127,7 @@ def braid_group(graph: Graph, n: int, discrete: bool = False, method: str = "kur
     K = smap.small
     kbase = smap.psi_config(ubase) if ubase is not None else None
     P = _engine_presentation(K, n, _order_on(K, order), kbase, simplify_factors, notes)
-    return _narrated(_carried(smap, P, ubase))
+    return _narrated(smap.carry(P, base=ubase))
 
 
 class _Rewriter:
@@ -145,27 +145,6 @@ class _Rewriter:
         start = tuple(enumerate(loop.start_idx)) if self.ordered else tuple(loop.start_idx)
         w, _ = self.top.walk(start, loop.word)
         return Word(w)
-
-
-class _CarriedRewriter:
-    """The rewriter of a presentation carried from a smaller subdivision
-    (``SubdivisionMap.carry``): compress the loop to it, rewrite there; the
-    same as the closure ``carry`` makes, but picklable."""
-
-    __slots__ = ("smap", "small")
-
-    def __init__(self, smap, small: Presentation):
-        self.smap, self.small = smap, small
-
-    def __call__(self, loop: Motion) -> Word:
-        return self.small.rewrite(self.smap.compress(loop))
-
-
-def _carried(smap, P: Presentation, base) -> Presentation:
-    """``smap.carry(P)`` with a picklable rewriter."""
-    Q = smap.carry(P, base=base)
-    Q.rewriter = _CarriedRewriter(smap, P)
-    return Q
 
 
 def _check_call(graph, n, discrete, who: str) -> int:
@@ -275,7 +254,7 @@ def pure_braid_group(graph: Graph, n: int, discrete: bool = False, method: str =
     n = _check_call(graph, n, discrete, "pure_braid_group")
     if method == "cube":
         from .reference import braid_group_cube, cube_presentation
-        H = graph if discrete else graph.smallest_subdivision(n)
+        H = _space_graph(graph, n, discrete)
         _check_fits(H, n, "OD")
         if base is None and not H.is_connected():
             base = _default_base(H, n, ordered=True)  # the engine's component, as for B_n
@@ -294,7 +273,7 @@ def pure_braid_group(graph: Graph, n: int, discrete: bool = False, method: str =
     K = smap.small
     kpos = smap.psi_config(pos, ordered=True) if pos is not None else None
     P = _ordered_presentation(K, n, _order_on(K, order), kpos, simplify_factors, notes)
-    return _narrated(_carried(smap, P, pos))
+    return _narrated(smap.carry(P, base=pos))
 
 
 def _ordered_presentation(H: Graph, n: int, order, pos, simplify_factors: bool,
@@ -470,6 +449,15 @@ def _history_prefixes(graph: Graph) -> list[Graph]:
     return out[::-1]
 
 
+def _space_graph(graph: Graph, n: int, discrete: bool) -> Graph:
+    """The graph the group's motions live on: G itself, or for a topological
+    group the subdivision the engine computes on (so that ``method="cube"``
+    and :func:`components` name the vertices ``braid_group(G, n).graph`` has)."""
+    if discrete or n < 2 or graph.is_sufficiently_subdivided(n):
+        return graph
+    return _subdivision(graph, n)[0]
+
+
 def _subdivision(graph: Graph, n: int) -> tuple[Graph, bool]:
     """The subdivision to compute the topological group on, and whether it
     extends the one of the graph before the last construction step.  Along
@@ -568,8 +556,8 @@ def components(graph: Graph, n: int, ordered: bool = True, discrete: bool = True
     """The components of ``OD(G, n)`` (``UD`` when not ``ordered``), one
     representative configuration each (vertex names; robot i at position i for
     ordered ones), found by the engine's recursion without enumerating
-    configurations.  ``discrete=False`` works on the smallest sufficient
-    subdivision.  UD of a connected graph is connected (MATH.md 5); for a
+    configurations.  ``discrete=False`` works on the subdivision the
+    topological groups' motions live on (``braid_group(G, n).graph``).  UD of a connected graph is connected (MATH.md 5); for a
     disconnected G its components are the distributions of the robots.
 
     >>> from braidlang.families import cycle, path_graph, star
@@ -581,7 +569,7 @@ def components(graph: Graph, n: int, ordered: bool = True, discrete: bool = True
     from .engine import OrderedEngine, _distributions
     require_graph(graph, "components")
     n = _robots(n)
-    H = graph if discrete else graph.smallest_subdivision(n)
+    H = _space_graph(graph, n, discrete)
     if n > H.num_vertices:
         return []
     if ordered:

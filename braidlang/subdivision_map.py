@@ -49,7 +49,8 @@ from .graph import Graph, Step, subdivision_names
 from .motion import Motion
 
 
-_EDGE_NUMBERS = re.compile(r"(\bedges? )(\d+(?:, \d+)*)")
+# "edge 3", "edges 4, 2, 0", and the ends a single edge is named with: "edge 3 (a - b)"
+_EDGE_NUMBERS = re.compile(r"(\bedges? )(\d+(?:, \d+)*)( \([^()]* - [^()]*\))?")
 
 
 class _Chain:
@@ -339,21 +340,32 @@ class SubdivisionMap:
     def edge_numbers(self, text: str) -> str:
         """``text`` with G' edge numbers ("edge 3", "edges 4, 2, 0") as G's
         (``small.origin``), so that a description made on G' names G's edges;
-        its wording is left alone.
+        the ends given with one edge ("edge 3 (a - b)") become that G edge's
+        ends (the G' ends were those of a shortened chain's last edge, which in G
+        is a walk through the dropped vertices, and no edge of G); the rest of
+        the wording is left alone.
 
         >>> from braidlang.families import theta
         >>> S = SubdivisionMap(theta(3).subdivide(8), 2)
         >>> S.edge_numbers("one robot runs around the cycle closed by edge 8")
         'one robot runs around the cycle closed by edge 23'
+        >>> S.small.edges[8], S.edge_numbers("robot 2 crosses edge 8 (e2.2 - b)")
+        (('e2.2', 'b'), 'robot 2 crosses edge 23 (e2.7 - b)')
         """
         if not self.reduces or not text:
             return text
         origin = self.small.origin
+        G = self.graph
         numbers = re.compile(r"\d+")
 
         def one(m: "re.Match") -> str:
-            return m.group(1) + numbers.sub(lambda d: str(origin[int(d.group())])
-                                            if int(d.group()) < len(origin) else d.group(), m.group(2))
+            out = m.group(1) + numbers.sub(lambda d: str(origin[int(d.group())])
+                                           if int(d.group()) < len(origin) else d.group(), m.group(2))
+            ends = m.group(3)
+            if ends and m.group(2).isdigit() and int(m.group(2)) < len(origin):
+                a, b = G.edges[origin[int(m.group(2))]]
+                ends = f" ({a} - {b})"
+            return out + (ends or "")
 
         return _EDGE_NUMBERS.sub(one, text)
 
@@ -382,11 +394,6 @@ class SubdivisionMap:
                 m = Motion(G, big_base, conj.word + m.word + inv.word, ordered, check=False)
             m._end = big_base
             gens.append(Generator(g.name, m, self.edge_numbers(g.description)))
-        small = P
-
-        def rewriter(loop: Motion):
-            return small.rewrite(self.compress(loop))
-
         line = note or (f"computed on a smaller subdivision ("
                         f"{counted(self.small.num_vertices, 'vertex', 'vertices')}, "
                         f"{counted(self.small.num_edges, 'edge')}) and carried across (MATH.md 2)")
@@ -396,9 +403,23 @@ class SubdivisionMap:
         notes["subdivision_map"] = self
         notes["small"] = P  # the presentation on G' (verify it there: a smaller complex)
         Q = Presentation(gens, P.relators, graph=G, robots=P.robots, ordered=ordered,
-                         base=[G.name(i) for i in big_base], rewriter=rewriter, trace=trace,
+                         base=[G.name(i) for i in big_base], rewriter=_CarriedRewriter(self, P), trace=trace,
                          method=P.method, notes=notes)
         return Q
+
+
+class _CarriedRewriter:
+    """The rewriting of a carried presentation: compress the loop to G' and
+    rewrite it there.  A class, not a closure, so that the presentation
+    pickles (multiprocessing sends results between processes)."""
+
+    __slots__ = ("smap", "small")
+
+    def __init__(self, smap: SubdivisionMap, small):
+        self.smap, self.small = smap, small
+
+    def __call__(self, loop: Motion):
+        return self.small.rewrite(self.smap.compress(loop))
 
 
 def reduction(graph: Graph, n: int, order: Sequence[int] | None = None) -> SubdivisionMap | None:
