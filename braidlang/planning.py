@@ -39,7 +39,7 @@ from scipy.sparse.csgraph import (breadth_first_order, connected_components, dij
 
 from .blockcut import _adjacency_from_arrays, extreme_in_component, extreme_mask, mask_adjacency
 from .english import counted
-from .graph import Graph, GraphError
+from .graph import Graph, GraphError, require_graph
 from .motion import Motion
 from .progress import progress, track
 
@@ -134,11 +134,7 @@ def _indices(graph: Graph, config: Iterable, what: str) -> list[int]:
 
 
 def _check_problem(graph: Graph, start: Iterable, goal: Iterable) -> tuple[_Net, list[int], list[int]]:
-    if not isinstance(graph, Graph):
-        extra = (" (make one with Graph.from_networkx)"
-                 if type(graph).__module__.startswith("networkx") else "")
-        raise TypeError(f"motion planning takes a braidlang Graph, not "
-                        f"{type(graph).__name__}{extra}")
+    require_graph(graph, "motion planning")
     start, goal = _config_list(start, "start"), _config_list(goal, "goal")
     if len(start) != len(goal):
         raise PlanningError(f"{counted(len(start), 'robot')} at the start but {len(goal)} at the goal")

@@ -117,7 +117,7 @@ def test_plan_with_stats_reads_iterators_once():
 
 
 def test_planning_on_a_networkx_graph_says_what_to_do():
-    with pytest.raises(TypeError, match="not Graph .make one with Graph.from_networkx"):
+    with pytest.raises(TypeError, match=r"motion planning takes a braidlang Graph, not a networkx Graph: make one with Graph\(g\)"):
         plan_motion(nx.path_graph(3), [0], [2])
 
 
