@@ -190,7 +190,7 @@ class Undefined(Exception):
 
 
 def value(e) -> Fraction:
-    """GAP's semantics: exact rationals, mod of integers is non-negative."""
+    """GAP's semantics: exact rationals, mod is non-negative (of a rational too)."""
     kind = e[0]
     if kind == "num":
         return Fraction(e[1])
@@ -213,9 +213,13 @@ def value(e) -> Fraction:
         if y == 0:
             raise Undefined
         return x / y
-    if x.denominator != 1 or y.denominator != 1 or y == 0:
+    if y.denominator != 1 or y == 0:
         raise Undefined
-    return Fraction(int(x) % abs(int(y)))
+    m = abs(int(y))
+    try:  # GAP: p/q mod m is the residue x with q*x = p mod m
+        return Fraction(x.numerator * pow(x.denominator, -1, m) % m)
+    except ValueError:  # q not invertible modulo m
+        raise Undefined from None
 
 
 @settings(max_examples=300, deadline=None, derandomize=True)

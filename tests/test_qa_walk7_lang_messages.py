@@ -75,14 +75,13 @@ def test_a_local_name_is_suggested_inside_a_function():
 
 
 # ------------------------------------------------------- GAP habits
-def test_list_with_an_empty_entry_explains_itself():
-    e = error("[1,,3];")
-    assert e.message == ("expected an expression but found ',' (a list cannot have an empty "
-                         "entry here: leave a hole with Unbind(L[i]) or L[i] := ...)")
-    assert (e.line, e.column) == (1, 4)
-    # not inside a call's arguments, nor for a ',' in a string
+def test_list_with_an_empty_entry_is_a_list_with_a_hole():
+    # GAP's [1,,3] (it was a syntax error with a hint; walk 10 made it GAP's list)
+    assert shown("[1,,3];") == ["[ 1,, 3 ]"]
+    assert shown("L := [1,,3];; IsBound(L[2]);") == ["false"]
+    # not inside a call's arguments
     assert message("f(1,,3);") == "expected an expression but found ','"
-    assert "empty entry" in message('L := [f("[(", [1]),,1];')
+    assert (error("f(1,,3);").line, error("f(1,,3);").column) == (1, 5)
 
 
 def test_append_to_a_string_says_strings_do_not_change():

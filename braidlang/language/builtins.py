@@ -46,8 +46,13 @@ KEYWORD_HELP.update({
     "fail": "fail: what a search returns when it finds nothing (Position, First, ...), as in GAP.",
     "and": "a and b, a or b, not a: boolean operators; 'and' and 'or' evaluate b only when "
            "needed (false and ... is false), as in GAP.",
-    "mod": "a mod b: the remainder of integers, from 0 to |b| - 1 (-7 mod 3 = 2), as in GAP.",
+    "mod": "a mod b: the remainder of integers, from 0 to |b| - 1 (-7 mod 3 = 2), as in GAP. "
+           "For a rational a it is the x in [0..|b|-1] with DenominatorRat(a) * x = "
+           "NumeratorRat(a) mod b ((1/2) mod 3 = 2), when that denominator is prime to b.",
 })
+KEYWORD_HELP["InfoWarning"] = (
+    "InfoWarning\n\nGAP's info class for warnings, at level 1: Info(InfoWarning, 1, ...) prints "
+    "\"#I  ...\"; SetInfoLevel(InfoWarning, 0) silences it. A constant that cannot be assigned.")
 KEYWORD_HELP["false"] = KEYWORD_HELP["true"]
 KEYWORD_HELP["or"] = KEYWORD_HELP["not"] = KEYWORD_HELP["and"]
 

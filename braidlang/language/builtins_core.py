@@ -18,8 +18,9 @@ from typing import Callable
 
 from ..errors import BraidlangError
 from .evaluator import LanguageError
-from .values import (HOLE, NO_VALUE, Builtin, Closure, Fail, GroupWord, RandomSource, Range,
-                     Record, display_string, less, print_string, sort_key, type_name, view)
+from .values import (CONSTANTS, HOLE, NO_VALUE, Builtin, Closure, Fail, GroupWord, InfoClass,
+                     RandomSource, Range, Record, display_string, less, print_string, sort_key,
+                     type_name, view)
 
 BUILTINS: dict[str, Builtin] = {}
 
@@ -383,9 +384,12 @@ def _concatenation(interp, *args):
 def _reversed(interp, L):
     """Reversed(L)
 
-    A new list (string) with the elements of L in reverse order."""
+    A new list (string) with the elements of L in reverse order; a hole of L
+    stays a hole, as in GAP: Reversed([1,, 3]) = [ 3,, 1 ]."""
     if isinstance(L, str):
         return L[::-1]
+    if isinstance(L, list):
+        return L[::-1]  # no list ends in a hole, so neither does the reversed one
     return want_list(L, "Reversed's argument")[::-1]
 
 
@@ -600,16 +604,22 @@ def _append(interp, L, L2):
 def _remove(interp, L, pos=None):
     """Remove(L) or Remove(L, pos)
 
-    Removes and returns the last element of L (or the one at position pos)."""
+    Removes and returns the last element of L (or the one at position pos);
+    as in GAP, removing a hole returns nothing, and the list then ends at its
+    last bound entry: L := [1,, 3];; Remove(L);; L is [ 1 ]."""
     L = want_mutable_list(L, "Remove's first argument")
     if not L:
         raise LanguageError("cannot remove from an empty list")
     if pos is None:
-        return L.pop()
-    p = want_int(pos, "Remove's second argument")
-    if not 1 <= p <= len(L):
-        raise LanguageError(f"position {p} is outside 1..{len(L)}")
-    return L.pop(p - 1)
+        x = L.pop()
+    else:
+        p = want_int(pos, "Remove's second argument")
+        if not 1 <= p <= len(L):
+            raise LanguageError(f"position {p} is outside 1..{len(L)}")
+        x = L.pop(p - 1)
+    while L and L[-1] is HOLE:  # no list ends in a hole (its length is its last bound entry)
+        L.pop()
+    return NO_VALUE if x is HOLE else x
 
 
 @builtin("Collected")
@@ -667,6 +677,11 @@ def _extreme(args, what: str, better) -> object:
         items = want_list(items[0])
     if not items:
         raise LanguageError(f"the {what} of nothing is not defined")
+    if len(args) == 2 and isinstance(args[0], (list, Range)) and isinstance(args[1], (Closure, Builtin)):
+        # a Python (max(L, key=f)) or GAP MaximumList habit; GAP has no such form either
+        name = what.capitalize()
+        raise LanguageError(f"a function is not an argument: for the {what} of f(x) over L "
+                            f"write {name}(List(L, f))")
     best = items[0]
     for x in items[1:]:
         if better(best, x):
@@ -1307,6 +1322,38 @@ def _one(interp, x):
     raise LanguageError(f"expected a number, a group, a word or a motion, not {type_name(x)}")
 
 
+@builtin("IsOne")
+def _isone(interp, x):
+    """IsOne(x)
+
+    true if x is the identity of its kind, as GAP's IsOne: the number 1, or a
+    word equal to the identity of its group (for a braid group decided by the
+    homotopy test: IsOne(B.1 * B.1^-1) is true)."""
+    return interp.equal(x, _one(interp, x)) is True
+
+
+@builtin("Zero")
+def _zero(interp, x):
+    """Zero(x)
+
+    0 for a number; for a list of numbers (a vector, or a list of them) the
+    list of the same shape with every entry 0, as GAP's Zero."""
+    if isinstance(x, (int, Fraction)) and not isinstance(x, bool):
+        return 0
+    if isinstance(x, (list, Range)) and not isinstance(x, str):
+        return [HOLE if y is HOLE else _zero(interp, y) for y in x]
+    raise LanguageError(f"expected a number or a list of numbers, not {type_name(x)}")
+
+
+@builtin("IsZero")
+def _iszero(interp, x):
+    """IsZero(x)
+
+    true if x is 0, or a list of numbers (or of such lists) whose entries are
+    all 0, as GAP's IsZero."""
+    return interp.equal(x, _zero(interp, x)) is True
+
+
 @builtin("Identity")
 def _identity(interp, x):
     """Identity(x)
@@ -1613,6 +1660,155 @@ def _divisorsint(interp, n):
             i, k = i + 1, k + 1
         divs = [d * p ** j for d in divs for j in range(k + 1)]
     return sorted(divs)
+
+
+# ------------------------------------------------- more GAP list and string habits
+@builtin("SortParallel")
+def _sortparallel(interp, L1, L2, f=None):
+    """SortParallel(L1, L2) or SortParallel(L1, L2, less)
+
+    Sorts L1 in place (by '<', or by less(a, b)) and moves the entries of L2
+    the same way, as in GAP; returns nothing.
+    L := [3, 1, 2];; M := ["c", "a", "b"];; SortParallel(L, M);; M is [ "a", "b", "c" ]."""
+    L1 = want_mutable_list(L1, "SortParallel's first argument")
+    L2 = want_mutable_list(L2, "SortParallel's second argument")
+    if HOLE in L1:
+        raise LanguageError("cannot sort a list with holes")
+    if len(L2) < len(L1):
+        raise LanguageError(f"the second list ({len(L2)} entries) is shorter than "
+                            f"the first ({len(L1)})")
+    order = list(range(len(L1)))
+    try:
+        if f is None:
+            order.sort(key=lambda i: sort_key(L1[i]))
+        else:
+            want_func(f, "SortParallel's third argument")
+            cmp = _cmp_from(interp, f)
+            order.sort(key=cmp_to_key(lambda i, j: cmp(L1[i], L1[j])))
+    except TypeError as e:
+        raise LanguageError(str(e)) from None
+    L1[:] = [L1[i] for i in order]
+    L2[:len(order)] = [L2[i] for i in order]
+    return NO_VALUE
+
+
+@builtin("Chomp")
+def _chomp(interp, s):
+    r"""Chomp(s)
+
+    s without one trailing newline ("\n" or "\r\n"), as in GAP; anything
+    other than a string is returned unchanged.  Chomp("line\n") = "line"."""
+    if isinstance(s, str):
+        if s.endswith("\r\n"):
+            return s[:-2]
+        if s.endswith("\n"):
+            return s[:-1]
+    return s
+
+
+@builtin("Immutable")
+def _immutable(interp, x):
+    """Immutable(obj)
+
+    A copy of obj that shares nothing with it (GAP's Immutable).  braidlang
+    does not mark lists as immutable, so the copy can still be changed; what
+    matters is that changing obj later leaves the copy alone."""
+    return _structuralcopy(interp, x)
+
+
+@builtin("NumeratorRat")
+def _numeratorrat(interp, x):
+    """NumeratorRat(r)
+
+    The numerator of the rational r in lowest terms (the sign goes with it):
+    NumeratorRat(-6/4) = -3."""
+    if not is_num(x):
+        raise LanguageError(f"NumeratorRat needs a rational, not {type_name(x)}")
+    return Fraction(x).numerator
+
+
+@builtin("DenominatorRat")
+def _denominatorrat(interp, x):
+    """DenominatorRat(r)
+
+    The (positive) denominator of the rational r in lowest terms:
+    DenominatorRat(-6/4) = 2, DenominatorRat(5) = 1."""
+    if not is_num(x):
+        raise LanguageError(f"DenominatorRat needs a rational, not {type_name(x)}")
+    return Fraction(x).denominator
+
+
+# ----------------------------------------------------------------- Info
+def _info_class(interp, c, what: str) -> InfoClass:
+    if not isinstance(c, InfoClass):
+        raise LanguageError(f"{what} must be an info class (InfoWarning, or one made by "
+                            f"DeclareInfoClass), not {type_name(c)}")
+    return c
+
+
+def _info_levels(interp) -> dict:
+    """The session's info levels by class name (set by SetInfoLevel)."""
+    levels = getattr(interp, "info_levels", None)
+    if levels is None:
+        levels = interp.info_levels = {}
+    return levels
+
+
+@builtin("DeclareInfoClass")
+def _declareinfoclass(interp, name):
+    """DeclareInfoClass("InfoName")
+
+    Makes the global variable InfoName an info class of level 0, for
+    Info(InfoName, level, ...), as in GAP; returns nothing."""
+    name = want_str(name, "DeclareInfoClass's argument")
+    if not name.isidentifier() or not name.isascii():
+        raise LanguageError(f"{name!r} is not a name")
+    if name in interp.builtins or name in CONSTANTS:
+        raise LanguageError(f"'{name}' is a builtin name; choose another name")
+    if not isinstance(interp.globals.get(name), InfoClass):  # declaring twice keeps the class
+        interp.globals[name] = InfoClass(name)
+    return NO_VALUE
+
+
+@builtin("SetInfoLevel")
+def _setinfolevel(interp, c, level):
+    """SetInfoLevel(InfoClass, level)
+
+    Sets the level up to which Info(InfoClass, ...) prints (an integer >= 0);
+    returns nothing."""
+    c = _info_class(interp, c, "SetInfoLevel's first argument")
+    level = want_int(level, "SetInfoLevel's second argument")
+    if level < 0:
+        raise LanguageError(f"an info level must be >= 0, not {level}")
+    _info_levels(interp)[c.name] = level
+    return NO_VALUE
+
+
+@builtin("InfoLevel")
+def _infolevel(interp, c):
+    """InfoLevel(InfoClass)
+
+    The level of the info class: 1 for InfoWarning and 0 for a class from
+    DeclareInfoClass until SetInfoLevel changes it."""
+    c = _info_class(interp, c, "InfoLevel's argument")
+    return _info_levels(interp).get(c.name, c.default)
+
+
+@builtin("Info")
+def _info(interp, c, level, *args):
+    """Info(InfoClass, level, obj1, obj2, ...)
+
+    Prints "#I  ", the objects (as Print does) and a newline when
+    InfoLevel(InfoClass) >= level, as in GAP: Info(InfoWarning, 1, "x = ", 3);
+    prints #I  x = 3.  Unlike GAP the objects are computed even when nothing
+    is printed."""
+    c = _info_class(interp, c, "Info's first argument")
+    level = want_int(level, "Info's second argument")
+    if level < 1:
+        raise LanguageError(f"an Info level must be >= 1, not {level}")
+    if _info_levels(interp).get(c.name, c.default) >= level:
+        interp.session.write("#I  " + "".join(print_string(a) for a in args) + "\n")
+    return NO_VALUE
 
 
 # ----------------------------------------------------------- special forms

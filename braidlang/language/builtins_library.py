@@ -1056,6 +1056,30 @@ def _lettersofword(interp, w):
     return list(w.letters)
 
 
+@builtin("LetterRepAssocWord")
+def _letterrepassocword(interp, w):
+    """LetterRepAssocWord(w)
+
+    GAP's name for LettersOfWord(w): i for generator i, -i for its inverse.
+    LetterRepAssocWord(B.1 * B.2^-1) = [ 1, -2 ]."""
+    return _lettersofword(interp, w)
+
+
+@builtin("Subword")
+def _subword(interp, w, i, j):
+    """Subword(w, from, to)
+
+    The word made of letters from .. to of the word w (1-based, as GAP's
+    Subword): Subword(B.1^3 * B.2, 2, 4) = g1^2*g2; empty when to < from."""
+    if not isinstance(w, GroupWord):
+        raise LanguageError(f"expected a word, not {type_name(w)}")
+    i, j = want_int(i, "Subword's second argument"), want_int(j, "Subword's third argument")
+    n = len(w.letters)
+    if j >= i and not (1 <= i and j <= n):
+        raise LanguageError(f"letters {i} .. {j} are outside the word's 1 .. {n}")
+    return GroupWord(w.letters[i - 1:j] if j >= i else (), w.group, w.names)
+
+
 @builtin("WordFromLetters")
 def _wordfromletters(interp, B, letters):
     """WordFromLetters(B, letters)

@@ -549,6 +549,8 @@ class Interpreter:
                 return index_value(node, obj, i)
             return index
         if t is A.ListExpr:
+            if None in node.items:  # a literal with holes, [1,,3]
+                return lambda: self.ev_list(node)
             items = [self.code_value(x) for x in node.items]
             return lambda: [c() for c in items]
         if t is A.And:
@@ -795,7 +797,8 @@ class Interpreter:
         return self.lookup(node.id, node)
 
     def ev_list(self, node: A.ListExpr):
-        return [self.value(x) for x in node.items]
+        # an empty entry of the literal ([1,,3]) is a hole, as in GAP
+        return [HOLE if x is None else self.value(x) for x in node.items]
 
     def _int(self, node, v, what: str) -> int:
         if isinstance(v, bool) or not isinstance(v, int):
@@ -856,10 +859,11 @@ class Interpreter:
         na = _is_num(a)
         nb = _is_num(b)
         if na and nb:
+            # a rational sum can be an integer (1/2 + 1/2 = 1): IsInt and L[i] must see one
             if op == "+":
-                return a + b
+                return _norm(a + b)
             if op == "-":
-                return a - b
+                return _norm(a - b)
             if op == "*":
                 if isinstance(a, int) and isinstance(b, int) and a.bit_length() + b.bit_length() > MAX_INT_BITS:
                     raise self.error(node, "integer result too large")
@@ -869,10 +873,18 @@ class Interpreter:
                     raise self.error(node.right, "division by zero")
                 return _norm(Fraction(a) / b)
             if op == "mod":
-                if not (isinstance(a, int) and isinstance(b, int)):
-                    raise self.error(node, "'mod' needs integers")
+                if not isinstance(b, int):
+                    raise self.error(node, "'mod' needs an integer modulus")
                 if b == 0:
                     raise self.error(node.right, "'mod' by zero")
+                if isinstance(a, Fraction):
+                    # GAP: r mod n for r = p/q is the x in [0..|n|-1] with q*x = p mod n
+                    try:
+                        return a.numerator * pow(a.denominator, -1, abs(b)) % abs(b)
+                    except ValueError:
+                        raise self.error(node, f"'mod' needs integers, or a rational whose "
+                                               f"denominator is invertible modulo the modulus: "
+                                               f"{a} mod {b} is not defined") from None
                 return a % abs(b)
             if op == "^":
                 return self.power(a, b, node)
@@ -898,6 +910,12 @@ class Interpreter:
             return quotient(a, b)
         if op in ("+", "-", "*") and (isinstance(a, (list, Range)) or isinstance(b, (list, Range))):
             return self.list_arith(op, a, b, node)
+        if op in ("/", "mod") and isinstance(a, (list, Range)) and nb:
+            # GAP: a list divided by (or mod) a number, entry by entry: [2, 4] / 2 = [ 1, 2 ]
+            if type(a) is list and any(x is HOLE for x in a):
+                raise self.error(node, f"operation '{op}' needs lists without holes; "
+                                       f"Compacted(L) drops the holes")
+            return [self.arith(op, x, b, node) for x in a]
         if op in ("+", "-") and (is_infinity(a) or is_infinity(b)) and \
                 (na or is_infinity(a)) and (nb or is_infinity(b)):
             return self.infinity_sum(op, a, b, node)
@@ -917,8 +935,17 @@ class Interpreter:
     def list_arith(self, op, a, b, node):
         if self.max_steps is not None:
             self.charge((a if isinstance(a, list) else [], b if isinstance(b, list) else []), node)
+        for v in (a, b):
+            if type(v) is list and any(x is HOLE for x in v):
+                i = next(i for i, x in enumerate(v) if x is HOLE) + 1
+                raise self.error(node, f"operation '{op}' needs lists without holes (entry {i} "
+                                       f"is unbound); Compacted(L) drops the holes")
         if isinstance(a, (list, Range)) and isinstance(b, (list, Range)):
-            if op == "*":  # GAP: the scalar product of two vectors
+            if op == "*" and type(a) is list and a and all(isinstance(x, (list, Range)) for x in a):
+                # GAP: a matrix (a list of lists) times anything, row by row:
+                # matrix * vector is a vector, matrix * matrix the matrix product
+                return [self.arith("*", x, b, node) for x in a]
+            if op == "*":  # GAP: the scalar product of two vectors (vector * matrix: a row)
                 if len(a) != len(b):
                     raise self.error(node, "the lists must have the same length")
                 total = 0
@@ -1044,6 +1071,8 @@ class Interpreter:
             return isinstance(a, str) and a in b
         if type(b).__name__ == "Graph":
             return isinstance(a, (str, int)) and not isinstance(a, bool) and str(a) in b
+        if type(b).__name__ == "Presentation":  # GAP's g in G: a word of that very group
+            return isinstance(a, GroupWord) and a.group is b
         raise self.error(node.right, f"'in' needs a list, a string or a graph on the right, not {type_name(b)}")
 
     def ev_and(self, node: A.And):
@@ -1105,7 +1134,10 @@ class Interpreter:
                 return GroupWord((int(name),), obj)
             if name in names:
                 return GroupWord((names.index(name) + 1,), obj)
-            raise self.error(node, f"the group has no generator {name!r}")
+            k = len(names)
+            raise self.error(node, f"the group has no generator {name!r}: it has {k} generator"
+                                   f"{'' if k == 1 else 's'}"
+                                   + (f" ({', '.join(names)}; .1 .. .{k} work too)" if 0 < k <= 8 else ""))
         raise self.error(node.obj, f"Record Element: expected a record, got {type_name(obj)}")
 
     # calls

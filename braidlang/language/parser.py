@@ -147,15 +147,35 @@ def get_parser() -> Lark:
 
 
 # ------------------------------------------------------------------ the AST
+_OCTAL = re.compile(r"[0-7]{3}")
+_HEX = re.compile(r"0x[0-9A-Fa-f]{2}")
+
+
 def _unescape(s: str) -> str:
+    r"""The text of a string literal, with GAP's special character sequences:
+    \n \t \r \b \" \' \\, \c (flush: no character), \XYZ (three octal digits,
+    X * 64 + Y * 8 + Z mod 256), \0xYZ (two hexadecimal digits); for any other
+    character the backslash is dropped.
+
+    >>> [ord(c) for c in _unescape(r"\033\0x41\c\q\0")]
+    [27, 65, 113, 0]
+    """
     out = []
     i = 0
-    esc = {"n": "\n", "t": "\t", "r": "\r", '"': '"', "\\": "\\", "b": "\b", "'": "'", "0": "\0"}
+    esc = {"n": "\n", "t": "\t", "r": "\r", '"': '"', "\\": "\\", "b": "\b", "'": "'", "0": "\0",
+           "c": ""}
     while i < len(s):
         c = s[i]
         if c == "\\" and i + 1 < len(s):
-            out.append(esc.get(s[i + 1], s[i + 1]))
-            i += 2
+            if _HEX.match(s, i + 1):
+                out.append(chr(int(s[i + 3:i + 5], 16)))
+                i += 5
+            elif _OCTAL.match(s, i + 1):
+                out.append(chr(int(s[i + 1:i + 4], 8) % 256))
+                i += 4
+            else:
+                out.append(esc.get(s[i + 1], s[i + 1]))
+                i += 2
         else:
             out.append(c)
             i += 1
@@ -302,7 +322,12 @@ class _ToAST(Transformer):
 
     @v_args(meta=True)
     def list_(self, meta, children):
-        return A.ListExpr(self._span(meta), children[0] or [])
+        # GAP's list with holes: an empty entry ([1,,3], [,2]) is None here, a
+        # hole when evaluated; holes at the end are dropped ([1,] = [1], as in GAP)
+        items = list(children)
+        while items and items[-1] is None:
+            items.pop()
+        return A.ListExpr(self._span(meta), items)
 
     @v_args(meta=True)
     def range1(self, meta, children):
@@ -352,6 +377,7 @@ class _ToAST(Transformer):
         loc = [x for group in locs for x in group]
         span = self._span(meta)
         self._check_names(names + loc, span)
+        _check_jumps(body)
         return A.FuncExpr(span, names, variadic, loc, body)
 
     def _check_names(self, names, span):
@@ -484,6 +510,20 @@ class _ToAST(Transformer):
 
 
 _DECIMAL = re.compile(r"[0-9]+\.[0-9]+")
+
+
+def _check_jumps(body: list) -> None:
+    """A 'break' or 'continue' of a function body outside every loop of that
+    body is a syntax error, as in GAP: it could never reach a loop."""
+    for st in body:
+        if isinstance(st, (A.Break, A.Continue)):
+            word = "break" if isinstance(st, A.Break) else "continue"
+            raise _SyntaxAt(f"'{word}' outside a loop: a function cannot {word} the loop "
+                            f"that calls it", st.span)
+        if isinstance(st, A.If):
+            for _cond, block in st.branches:
+                _check_jumps(block)
+            _check_jumps(st.orelse or [])
 
 
 def _exact(decimal: str) -> str:
@@ -729,10 +769,6 @@ def _hint(source: str, tok: Token, expected: set[str] = frozenset()) -> str:
         # 'local' where no function header is just before it: read as a name
         return "'local' declares a function's local variables: it must come first in the " \
                "body, right after function(...), as in GAP"
-    if tok.type == "COMMA" and source[:pos].rstrip().endswith((",", "[")) \
-            and _innermost_bracket(source, pos) == "[":
-        # GAP's [1,,3]: this grammar has no empty list entries
-        return "a list cannot have an empty entry here: leave a hole with Unbind(L[i]) or L[i] := ..."
     if tok.value in _COMPARISONS and "PLUS" in expected and not expected & {"NAME", "NUMBER"}:
         # a binary '+' fits, so an operand just ended: only a comparison before it
         # keeps this one out
@@ -743,28 +779,6 @@ def _hint(source: str, tok: Token, expected: set[str] = frozenset()) -> str:
         return "decimal numbers are not part of the language: numbers are exact integers and " \
                "rationals, write 3/2 for 1.5"
     return ""
-
-
-def _innermost_bracket(source: str, pos: int) -> str:
-    """The innermost of ( [ { still open at ``pos`` ('' if none); strings and
-    comments are skipped."""
-    stack: list[str] = []
-    i = 0
-    while i < pos:
-        c = source[i]
-        if c == '"':
-            i += 1
-            while i < pos and source[i] not in '"\n':
-                i += 2 if source[i] == "\\" else 1
-        elif c == "#":
-            while i < pos and source[i] != "\n":
-                i += 1
-        elif c in "([{":
-            stack.append(c)
-        elif c in ")]}" and stack:
-            stack.pop()
-        i += 1
-    return stack[-1] if stack else ""
 
 
 def _word_at(source: str, pos: int) -> str:

@@ -96,7 +96,20 @@ def is_infinity(v: Any) -> bool:
 
 
 # names bound to a value that cannot be assigned (GAP's read-only globals)
-CONSTANTS: dict[str, Any] = {"infinity": Infinity}
+class InfoClass:
+    """GAP's info class: ``Info(c, level, ...)`` prints when the session's
+    ``InfoLevel(c)`` is at least ``level`` (``default`` until SetInfoLevel)."""
+
+    __slots__ = ("name", "default")
+
+    def __init__(self, name: str, default: int = 0):
+        self.name, self.default = name, default
+
+    def __repr__(self) -> str:
+        return self.name
+
+
+CONSTANTS: dict[str, Any] = {"infinity": Infinity, "InfoWarning": InfoClass("InfoWarning", 1)}
 
 
 class _NoValueType:
@@ -340,8 +353,12 @@ def word_string(letters, names) -> str:
 
 # ----------------------------------------------------------------- printing
 def _escape(s: str) -> str:
-    return (s.replace("\\", "\\\\").replace('"', '\\"').replace("\n", "\\n")
-            .replace("\t", "\\t").replace("\r", "\\r").replace("\b", "\\b").replace("\0", "\\0"))
+    s = (s.replace("\\", "\\\\").replace('"', '\\"').replace("\n", "\\n")
+         .replace("\t", "\\t").replace("\r", "\\r").replace("\b", "\\b"))
+    if any(ord(c) < 32 or ord(c) == 127 for c in s):
+        # other control characters in three octal digits, as GAP's View shows them ("\033")
+        s = "".join(f"\\{ord(c):03o}" if ord(c) < 32 or ord(c) == 127 else c for c in s)
+    return s
 
 
 def type_name(v: Any) -> str:
@@ -372,6 +389,10 @@ def type_name(v: Any) -> str:
         return "a word"
     if v is NO_VALUE:
         return "no value"
+    if v is HOLE:
+        return "an unbound list entry (a hole)"
+    if isinstance(v, InfoClass):
+        return "an info class"
     n = type(v).__name__
     # a library Word (from Python: Session.run gives one for a word) knows
     # no group, so it is not "a word" of the language
@@ -405,10 +426,12 @@ def parse_int(s: str) -> int:
     return _unlimited_digits(int, s)
 
 
-def view(v: Any, _depth: int = 0) -> str:
-    """The text GAP's View shows: strings quoted, lists ``[ 1, 2 ]``."""
+def view(v: Any, _depth: int = 0, _open: dict | None = None, _path: str = "") -> str:
+    """The text GAP's View shows: strings quoted, lists ``[ 1, 2 ]``.  A list
+    or record that contains itself shows the inner copy as GAP does, ``~``
+    followed by its path: L := [1, 2];; L[2] := L;; shows [ 1, ~ ]."""
     if _depth > 200:
-        return "~"  # a list that contains itself
+        return "~"  # nested too deeply to show
     if isinstance(v, bool):
         return "true" if v else "false"
     if isinstance(v, int):
@@ -423,23 +446,36 @@ def view(v: Any, _depth: int = 0) -> str:
     if isinstance(v, Range):
         if v._len == 0:
             return "[  ]"
+        if v._len == 1:  # GAP makes [a..a] a plain list: [ a ]
+            return f"[ {v.first} ]"
         if v.step == 1:
             return f"[ {v.first} .. {v.last} ]"
         return f"[ {v.first}, {v.first + v.step} .. {v.last} ]"
+    if isinstance(v, (list, tuple, Record)) and v:
+        # the lists and records being shown, by id, with their paths from the
+        # outermost one: meeting one again is a cycle, shown as GAP does (~[2])
+        if _open is None:
+            _open = {}
+        if id(v) in _open:
+            return "~" + _open[id(v)]
+        _open[id(v)] = _path
+        try:
+            if isinstance(v, Record):
+                return "rec( " + ", ".join(f"{k} := {view(x, _depth + 1, _open, f'{_path}.{k}')}"
+                                           for k, x in v.items()) + " )"
+            out = []
+            for i, x in enumerate(v):
+                if i:
+                    out.append("," if x is HOLE else ", ")
+                if x is not HOLE:
+                    out.append(view(x, _depth + 1, _open, f"{_path}[{i + 1}]"))
+            return "[ " + "".join(out) + " ]"
+        finally:
+            del _open[id(v)]
     if isinstance(v, (list, tuple)):
-        if not v:
-            return "[  ]"
-        out = []
-        for i, x in enumerate(v):
-            if i:
-                out.append("," if x is HOLE else ", ")
-            if x is not HOLE:
-                out.append(view(x, _depth + 1))
-        return "[ " + "".join(out) + " ]"
+        return "[  ]"
     if isinstance(v, Record):
-        if not v:
-            return "rec(  )"
-        return "rec( " + ", ".join(f"{k} := {view(x, _depth + 1)}" for k, x in v.items()) + " )"
+        return "rec(  )"
     if isinstance(v, Closure):
         ps = list(v.node.params)
         if v.node.variadic and ps:
@@ -518,35 +554,49 @@ def _holds_record(L: list) -> bool:
     return any(isinstance(x, Record) and x for x in L)
 
 
-def _display_nested(v: Any, indent: int, depth: int) -> str:
+def _display_nested(v: Any, indent: int, depth: int, _open: dict | None = None,
+                    _path: str = "") -> str:
     """Display of a record: one component a line, ``name := value``, the value
     as Display shows it (a string without quotes, its further lines indented
     under the component; a record, or a list of records, again one component a
-    line, indented); other values as View shows them."""
+    line, indented); other values as View shows them.  A record that contains
+    itself shows the inner copy as ``~`` and its path, as :func:`view` does."""
     if depth > 100:
         return "~"
+    if _open is None:
+        _open = {}
     pad = " " * (indent + 2)
-    if isinstance(v, Record):
-        if not v:
-            return "rec(  )"
-        parts = []
-        for k, x in v.items():
-            if isinstance(x, str):
-                first, *rest = x.split("\n")
-                text = "\n".join([first] + [pad + line if line else "" for line in rest])
-            else:
-                text = _display_nested(x, indent + 2, depth + 1)
-            parts.append(f"{pad}{k} := {text}")
-        return "rec(\n" + ",\n".join(parts) + " )"
-    if isinstance(v, list) and _holds_record(v):
-        parts = []
-        for x in v:
-            if x is HOLE:
-                parts.append(pad.rstrip())
-            else:
-                parts.append(pad + _display_nested(x, indent + 2, depth + 1))
-        return "[\n" + ",\n".join(parts) + " ]"
-    return view(v, depth)
+    nested = (isinstance(v, Record) and v) or (isinstance(v, list) and _holds_record(v))
+    if nested:
+        if id(v) in _open:
+            return "~" + _open[id(v)]
+        _open[id(v)] = _path
+    try:
+        if isinstance(v, Record):
+            if not v:
+                return "rec(  )"
+            parts = []
+            for k, x in v.items():
+                if isinstance(x, str):
+                    first, *rest = x.split("\n")
+                    text = "\n".join([first] + [pad + line if line else "" for line in rest])
+                else:
+                    text = _display_nested(x, indent + 2, depth + 1, _open, f"{_path}.{k}")
+                parts.append(f"{pad}{k} := {text}")
+            return "rec(\n" + ",\n".join(parts) + " )"
+        if isinstance(v, list) and _holds_record(v):
+            parts = []
+            for i, x in enumerate(v):
+                if x is HOLE:
+                    parts.append(pad.rstrip())
+                else:
+                    parts.append(pad + _display_nested(x, indent + 2, depth + 1, _open,
+                                                       f"{_path}[{i + 1}]"))
+            return "[\n" + ",\n".join(parts) + " ]"
+        return view(v, depth, _open, _path)
+    finally:
+        if nested:
+            del _open[id(v)]
 
 
 def _display_presentation(P, limit: int = 4) -> str:
@@ -705,11 +755,16 @@ def less(a: Any, b: Any) -> bool:
     if ka in ("number", "string"):
         return a < b
     if ka == "bool":
-        return (not a) and b  # false < true
+        return a and not b  # GAP's order of booleans: true < false (< fail)
     if ka == "fail":
         return False
     if ka == "list":
         for x, y in zip(a, b):
+            if x is HOLE or y is HOLE:
+                # GAP: an unbound entry is smaller than every bound one
+                if x is HOLE and y is HOLE:
+                    continue
+                return x is HOLE
             if equal(x, y):
                 continue
             if less(x, y):
