@@ -21,6 +21,7 @@ _EXPORTS = {
     "Motion": "motion", "MotionError": "motion",
     "Word": "words", "Presentation": "presentation", "Generator": "presentation",
     "plan_motion": "planning", "PlanningError": "planning",
+    "makespan_lower_bound": "planning", "Schedule": "schedule",  # m.schedule() makes one
     "is_null_homotopic": "homotopy", "are_homotopic": "homotopy", "normal_form": "homotopy",
     "braid_group": "groups", "pure_braid_group": "groups", "BraidGroupError": "groups",
     "PresentationError": "presentation", "UndecidedError": "word_problem",

@@ -490,6 +490,16 @@ class Motion:
                 f"{len(self.word)} step{'s' if len(self.word) != 1 else ''} from "
                 f"{_names(self.graph, self.start_idx)} to {_names(self.graph, self.end_idx)}{loop}>")
 
+    def schedule(self):
+        """The motion as rounds of simultaneous moves (:func:`braidlang.schedule.schedule`).
+
+        >>> from braidlang.families import path_graph
+        >>> Motion(path_graph(4), ["1", "5"], [1, -4]).schedule().makespan
+        1
+        """
+        from .schedule import schedule
+        return schedule(self)
+
     # ------------------------------------------------------------- pictures
     def animate(self, path=None, **kw) -> str:
         """A self-contained animated SVG (or .gif when ``path`` says so); see ``braidlang.animate``."""

@@ -106,6 +106,11 @@ class Schedule:
             lines.append(f"round {i + 1}: " + "; ".join(moves))
         return "\n".join(lines) if lines else f"the robots stay at {configuration(self.motion.start)}"
 
+    def display(self) -> str:
+        """What the language's ``Display`` shows: the summary and the rounds,
+        edges numbered from 1 as the language numbers them."""
+        return repr(self) + "\n" + self.describe(edge_base=1)
+
     def to_json(self) -> dict:
         """``{"start": [...], "rounds": [[{"robot", "from", "to", "edge"}, ...], ...]}``
         by vertex name, robots numbered from 1 as in ``describe``."""

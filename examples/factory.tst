@@ -96,6 +96,21 @@ robot 3 at j1 moves along edge 1 to dock1
 robot 2 at j3 moves along edge 7 to pack
 robot 2 at pack moves along edge 8 to store
 
+# On the floor the carts run at the same time.  Schedule packs the plan's
+# moves into rounds: in a round, carts move along tracks that share no
+# station, so none waits for another without need.
+brd> shift := Schedule(job);
+<schedule of 3 robots in 4 rounds (8 moves)>
+brd> Display(shift);
+<schedule of 3 robots in 4 rounds (8 moves)>
+round 1: robot 1 at dock1 moves along edge 1 to j1; robot 2 at dock2 moves along edge 4 to j3
+round 2: robot 1 at j1 moves along edge 2 to j2; robot 2 at j3 moves along edge 7 to pack
+round 3: robot 1 at j2 moves along edge 6 to paint; robot 3 at press moves along edge 5 to j1; robot 2 at pack moves along edge 8 to store
+round 4: robot 3 at j1 moves along edge 1 to dock1
+brd> Print("rounds: ", Makespan(shift), "; no plan takes fewer than ",
+>       MakespanLowerBound(Floor, start, goal, true), "\n");
+rounds: 4; no plan takes fewer than 3
+
 # Two carts can swap places at a junction with three free tracks: such swaps,
 # and a cart running round the bypass loop, generate the braid group.
 brd> B := SimplifiedFpGroup(BraidGroup(Floor, 2));

@@ -50,6 +50,7 @@ KEY_LINES = {
         "the two plans are homotopic: false",
         "numbered carts: <ordered motion of 3 robots in 8 steps from [dock1, dock2, press] "
         "to [paint, store, dock1]>",
+        "rounds: 4; no plan takes fewer than 3",
         "robot 3 at press moves along edge 5 to j1",
         "B_2(Floor) = <fp group with 8 generators and 0 relators>, abelian invariants "
         "[ 0, 0, 0, 0, 0, 0, 0, 0 ]",

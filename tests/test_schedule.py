@@ -125,6 +125,14 @@ def Graph_with_loop():
     return Graph.from_edges(["a", "b", "c"], [("a", "a"), ("a", "b"), ("c", "b")])
 
 
+def test_python_entry_points():
+    import braidlang
+    m = plan_motion(path_graph(6), ["1", "2"], ["5", "6"])
+    assert isinstance(m.schedule(), braidlang.Schedule)
+    assert m.schedule().rounds == schedule(m).rounds
+    assert braidlang.makespan_lower_bound is makespan_lower_bound
+
+
 def test_empty_motion_text_json_repr():
     m = Motion.constant(path_graph(2), ["1"])
     S = schedule(m)
@@ -231,3 +239,29 @@ def test_floor_errors():
 def _two_pieces():
     from braidlang.graph import Graph
     return Graph.from_edges(["a", "b", "c", "d"], [("a", "b"), ("c", "d")])
+
+
+# ------------------------------------------------------------------ language
+
+def test_language_schedule_makespan_and_floor():
+    import io
+    from braidlang.errors import BraidlangError
+    from braidlang.session import Session
+    s = Session(out=io.StringIO())
+    s.run('G := Path(6);; m := PlanMotion(G, ["1", "2"], ["5", "6"]);; S := Schedule(m);;')
+    assert s.run("Makespan(m);") == s.run("Makespan(S);") == 5
+    assert s.run('MakespanLowerBound(G, ["1", "2"], ["5", "6"]);') == 4
+    assert s.run('MakespanLowerBound(G, ["1", "2"], ["6", "5"], true);') == 5
+    assert s.run("Configurations(S);") == [["1", "2"], ["1", "3"], ["2", "4"], ["3", "5"],
+                                           ["4", "6"], ["5", "6"]]
+    s.run("Display(S);")
+    shown = s.out.getvalue().splitlines()
+    assert shown[:3] == ["<schedule of 2 robots in 5 rounds (8 moves)>",
+                         "round 1: robot at 2 moves along edge 2 to 3",
+                         "round 2: robot at 3 moves along edge 3 to 4; robot at 1 moves along edge 1 to 2"]
+    assert s.run("Schedule(S) = S;") is True  # a schedule is its own schedule
+    with pytest.raises(BraidlangError, match="Schedule: the argument must be a motion or a "
+                                             "schedule, not an integer"):
+        s.run("Schedule(3);")
+    with pytest.raises(BraidlangError, match="ordered.*must be true or false"):
+        s.run('MakespanLowerBound(G, ["1"], ["2"], 1);')

@@ -573,9 +573,12 @@ def _configuration(interp, G, config):
 
 @builtin("Configurations")
 def _configs(interp, m):
-    """Configurations(m)
+    """Configurations(m) or Configurations(Schedule(m))
 
-    The configurations the motion passes through, first to last."""
+    The configurations the motion passes through, first to last; of a
+    schedule, the configurations before the first round and after each."""
+    if type(m).__name__ == "Schedule":
+        return [list(c) for c in m.configs]
     return [list(c) for c in want_motion(m).configs]
 
 
@@ -735,6 +738,51 @@ def _minmoves(interp, G, start, goal):
     The fewest total moves of any motion from start to goal (unordered robots)."""
     from ..planning import min_total_moves
     return int(min_total_moves(want_graph(G), vnames(start), vnames(goal)))
+
+
+def want_schedule_or_motion(v):
+    """A Schedule as it is, a motion (or a braid group word) as its schedule."""
+    if type(v).__name__ == "Schedule":
+        return v
+    from ..schedule import schedule
+    if isinstance(v, GroupWord) or type(v).__name__ == "Motion":
+        return schedule(want_motion(v))
+    raise LanguageError(f"the argument must be a motion or a schedule, not {type_name(v)}")
+
+
+@builtin("Schedule")
+def _schedule(interp, m):
+    """Schedule(m)
+
+    The motion m run as rounds of simultaneous moves: in a round, robots move
+    along edges with pairwise disjoint closures (a cube of the configuration
+    space: no two robots on one edge or at one vertex), and each step goes in
+    the earliest round after the steps it cannot be swapped past.  Display
+    shows the rounds; Makespan the number of rounds; Configurations the
+    configurations between rounds."""
+    return want_schedule_or_motion(m)
+
+
+@builtin("Makespan")
+def _makespan(interp, m):
+    """Makespan(m) or Makespan(Schedule(m))
+
+    The number of rounds of Schedule(m): the time the motion takes when robots
+    move at once."""
+    return want_schedule_or_motion(m).makespan
+
+
+@builtin("MakespanLowerBound")
+def _makespan_floor(interp, G, start, goal, ordered=False):
+    """MakespanLowerBound(G, start, goal) or MakespanLowerBound(G, start, goal, ordered)
+
+    No motion from start to goal takes fewer rounds of simultaneous moves:
+    the least, over the ways of sending the robots to the goals (robot i to
+    goal[i] when ordered is true), of the longest distance a robot goes."""
+    from ..planning import makespan_lower_bound
+    if not isinstance(ordered, bool):
+        raise LanguageError(f"the fourth argument (ordered) must be true or false, not {type_name(ordered)}")
+    return int(makespan_lower_bound(want_graph(G), vnames(start), vnames(goal), ordered=ordered))
 
 
 @builtin("ExtremePositions")

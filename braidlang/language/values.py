@@ -397,6 +397,7 @@ def type_name(v: Any) -> str:
     # a library Word (from Python: Session.run gives one for a word) knows
     # no group, so it is not "a word" of the language
     return {"Graph": "a graph", "Motion": "a motion", "Presentation": "a presentation",
+            "Schedule": "a schedule",
             "Word": "a Python Word (letters without their group: pass the word itself, "
                     "or WordFromLetters(B, letters))"}.get(n, f"a {n}")
 
