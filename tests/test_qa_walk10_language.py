@@ -7,6 +7,7 @@ LetterRepAssocWord."""
 from __future__ import annotations
 
 import itertools
+import re
 import random
 from fractions import Fraction
 
@@ -382,3 +383,32 @@ def test_a_list_divided_by_or_mod_a_number():
     assert _error("[2, 4] / 0;").message == "division by zero"
     assert _error("[1,, 2] / 2;").message == \
         "operation '/' needs lists without holes; Compacted(L) drops the holes"
+
+
+# ------------------------------------------- groups at a chosen base point
+def test_groups_take_a_base_configuration_or_an_options_record():
+    import io
+    from braidlang.errors import BraidlangError
+    from braidlang.session import Session
+    s = Session(out=io.StringIO())
+    # a triod beside a path: UD(G, 2) has a component for each way of placing
+    # the robots, and only the one with both robots on the triod has a loop
+    s.run('G := Graph(["1", "v", "2", "3", "p", "q", "r"], '
+          '[["1", "v"], ["v", "2"], ["v", "3"], ["p", "q"], ["q", "r"]]);;')
+    assert s.run('AbelianInvariants(DiscreteBraidGroup(G, 2, ["1", "2"]));') == [0]
+    assert s.run('AbelianInvariants(DiscreteBraidGroup(G, 2, ["p", "q"]));') == []
+    assert s.run('AbelianInvariants(DiscreteBraidGroup(G, 2, rec(base := ["1", "p"], '
+                 'method := "cube")));') == []
+    assert s.run('BaseConfiguration(DiscretePureBraidGroup(Path(3), 2, ["2", "1"]));') == ["2", "1"]
+    assert s.run('BaseConfiguration(PureBraidGroup(Path(3), 2, rec(base := ["3", "1"])));') == ["3", "1"]
+    assert s.run('Length(GeneratorsOfGroup(BraidGroup(Triod(), 2, "cube")));') == 1
+    for src, msg in [
+            ('BraidGroup(Triod(), 2, 3);', "BraidGroup: the third argument must be a method "
+                                          "(a string), a base configuration (a list) or a record, "
+                                          "not an integer"),
+            ('BraidGroup(Triod(), 2, rec(bas := [1]));', "unknown option 'bas'; the options of "
+                                                         "BraidGroup are method and base"),
+            ('PureBraidGroup(Triod(), 2, rec(base := "1"));', "the option base must be a list"),
+            ('PureBraidGroup(Triod(), 2, ["zz", "1"]);', "no vertex 'zz'")]:
+        with pytest.raises(BraidlangError, match=re.escape(msg)):
+            s.run(src)

@@ -75,7 +75,7 @@ def edge_index(G, k, what: str = "the edge") -> int:
     return k - 1
 
 
-_OPTION_KINDS = {bool: "true or false", str: "a string", int: "a positive integer"}
+_OPTION_KINDS = {bool: "true or false", str: "a string", int: "a positive integer", list: "a list"}
 
 
 def options_record(r: Record, spec: dict[str, type], fname: str) -> dict[str, Any]:
@@ -87,7 +87,8 @@ def options_record(r: Record, spec: dict[str, type], fname: str) -> dict[str, An
         t = spec.get(key)
         if t is None:
             raise LanguageError(f"unknown option {key!r}; the options of {fname} are {listing(spec)}")
-        ok = isinstance(v, bool) if t is bool else (isinstance(v, str) if t is str else is_int(v) and v > 0)
+        ok = (isinstance(v, bool) if t is bool else isinstance(v, str) if t is str
+              else isinstance(v, list) if t is list else is_int(v) and v > 0)
         if not ok:
             got = str(v) if t is int and is_int(v) else type_name(v)  # width := 0: the value is wrong
             raise LanguageError(f"the option {key} must be {_OPTION_KINDS[t]}, not {got}")
@@ -835,53 +836,77 @@ def _normalform(interp, m):
 
 
 # ------------------------------------------------------------------ groups
-def _group(G, n, discrete, pure, method):
+_GROUP_OPTIONS = {"method": str, "base": list}
+
+
+def _group(G, n, discrete, pure, option, fname):
+    """The group, with the third argument a method, a base configuration (a
+    list: robot i at base[i] for a pure group) or a record of both."""
     from .. import groups
     G = want_graph(G)
     n = want_int(n, "the number of robots")
     if n < 0:
         raise LanguageError("the number of robots must be at least 0")
     kw = {}
-    if method is not None:
-        kw["method"] = want_str(method, "the method")
+    if isinstance(option, Record):
+        kw = options_record(option, _GROUP_OPTIONS, fname)
+    elif isinstance(option, list):
+        kw["base"] = option
+    elif isinstance(option, str):
+        kw["method"] = option
+    elif option is not None:
+        raise LanguageError(f"the third argument must be a method (a string), a base "
+                            f"configuration (a list) or a record, not {type_name(option)}")
+    if "base" in kw:
+        kw["base"] = vnames(kw["base"], "the base configuration")
     if pure:
         return groups.pure_braid_group(G, n, discrete=discrete, **kw)
     return groups.braid_group(G, n, discrete=discrete, **kw)
 
 
 @builtin("BraidGroup")
-def _braidgroup(interp, G, n, method=None):
-    """BraidGroup(G, n) or BraidGroup(G, n, method)
+def _braidgroup(interp, G, n, option=None):
+    """BraidGroup(G, n), BraidGroup(G, n, method), BraidGroup(G, n, base)
+    or BraidGroup(G, n, rec( method := "cube", base := [...] ))
 
     The braid group B_n(G) of n unordered robots on the graph G, as a
     presentation whose generators are motions.  Topological: computed on a
     subdivided copy of G when G needs one (GraphOfMotion(B) is that copy).
-    method "kurlin" (the paper's engine, default) or "cube" (the reference)."""
-    return _group(G, n, False, False, method)
+    method "kurlin" (the paper's engine, default) or "cube" (the reference);
+    base, a configuration of n robots, picks the base point (and so the
+    component of the configuration space: see Components)."""
+    return _group(G, n, False, False, option, "BraidGroup")
 
 
 @builtin("DiscreteBraidGroup")
-def _dbraidgroup(interp, G, n, method=None):
-    """DiscreteBraidGroup(G, n) or DiscreteBraidGroup(G, n, method)
+def _dbraidgroup(interp, G, n, option=None):
+    """DiscreteBraidGroup(G, n), DiscreteBraidGroup(G, n, method),
+    DiscreteBraidGroup(G, n, base) or DiscreteBraidGroup(G, n, rec(...))
 
-    pi_1 UD(G, n): the discrete configuration space of exactly the graph given."""
-    return _group(G, n, True, False, method)
+    pi_1 UD(G, n): the discrete configuration space of exactly the graph
+    given; the options as for BraidGroup."""
+    return _group(G, n, True, False, option, "DiscreteBraidGroup")
 
 
 @builtin("PureBraidGroup")
-def _purebraidgroup(interp, G, n, method=None):
-    """PureBraidGroup(G, n) or PureBraidGroup(G, n, method)
+def _purebraidgroup(interp, G, n, option=None):
+    """PureBraidGroup(G, n), PureBraidGroup(G, n, method), PureBraidGroup(G, n, base)
+    or PureBraidGroup(G, n, rec(...))
 
-    The pure braid group P_n(G) of n ordered robots (topological)."""
-    return _group(G, n, False, True, method)
+    The pure braid group P_n(G) of n ordered robots (topological); base lists
+    where robot 1, robot 2, ... stand at the base point, which picks the
+    component of the ordered configuration space (see Components(G, n, true));
+    the options as for BraidGroup."""
+    return _group(G, n, False, True, option, "PureBraidGroup")
 
 
 @builtin("DiscretePureBraidGroup")
-def _dpurebraidgroup(interp, G, n, method=None):
-    """DiscretePureBraidGroup(G, n) or DiscretePureBraidGroup(G, n, method)
+def _dpurebraidgroup(interp, G, n, option=None):
+    """DiscretePureBraidGroup(G, n), DiscretePureBraidGroup(G, n, method),
+    DiscretePureBraidGroup(G, n, base) or DiscretePureBraidGroup(G, n, rec(...))
 
-    pi_1 OD(G, n) of exactly the graph given."""
-    return _group(G, n, True, True, method)
+    pi_1 OD(G, n) of exactly the graph given; the options as for PureBraidGroup."""
+    return _group(G, n, True, True, option, "DiscretePureBraidGroup")
 
 
 @builtin("Components")
