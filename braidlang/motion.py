@@ -490,6 +490,25 @@ class Motion:
                 f"{len(self.word)} step{'s' if len(self.word) != 1 else ''} from "
                 f"{_names(self.graph, self.start_idx)} to {_names(self.graph, self.end_idx)}{loop}>")
 
+    def unordered(self) -> "Motion":
+        """The same steps with the robots' numbers forgotten: an ordered
+        motion's image in the unordered configuration space (a pure loop
+        read as a braid); an unordered motion is returned as it is.
+
+        Two numbered robots exchanging places is no loop; forget the
+        numbers and it is one, the swap generating ``B_2`` of the triod:
+
+        >>> from braidlang.families import star
+        >>> from braidlang.planning import plan_motion
+        >>> m = plan_motion(star(3), ["1", "2"], ["2", "1"], ordered=True)
+        >>> m.is_loop, m.unordered().is_loop, m.unordered().start
+        (False, True, ('1', '2'))
+        """
+        if not self.ordered:
+            return self
+        g = self.graph
+        return Motion.trusted(g, tuple(sorted(self.start_idx)), self.word, False)
+
     def schedule(self):
         """The motion as rounds of simultaneous moves (:func:`braidlang.schedule.schedule`).
 

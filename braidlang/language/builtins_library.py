@@ -551,6 +551,17 @@ def _orderedmotion(interp, G, a, b=None):
     return _motion_args(G, a, b, True)
 
 
+@builtin("UnorderedMotion")
+def _unorderedmotion(interp, m):
+    """UnorderedMotion(m)
+
+    The motion m with the robots' numbers forgotten: an ordered motion (a
+    loop of a pure braid group) as a motion of unordered robots, whose word
+    in a braid group Word(B, UnorderedMotion(m)) gives; an unordered motion
+    as it is."""
+    return want_motion(m).unordered()
+
+
 @builtin("ConstantMotion")
 def _constmotion(interp, G, config):
     """ConstantMotion(G, config)
