@@ -18,16 +18,17 @@ seconds: the robot moves for three quarters of it and rests for the rest.
 """
 from __future__ import annotations
 
+import itertools
 import math
 import re
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Iterable, Sequence
+from typing import Iterable, Iterator, Sequence
 from xml.sax.saxutils import escape
 
-from .draw import (HIGHLIGHT, INK, Circle, Curve, Frame, Raw, Scene, Text, _pil, fmt, frame_for, graph_scene,
-                   item_svg, paint, path_d, place, robot_colour, robot_items, to_svg, unique_prefix,
-                   write)
+from .draw import (HIGHLIGHT, INK, Circle, Curve, Frame, Raw, Scene, Text, _pil, check_pixels, fmt, frame_for,
+                   graph_scene, item_svg, paint, path_d, place, robot_colour, robot_items, supersampling,
+                   to_svg, unique_prefix, write)
 from .english import counted
 from .layout import Cubic, bezier_point, is_straight, layout
 from .motion import Motion
@@ -108,7 +109,7 @@ def animate(motion: Motion, path: str | Path | None = None, *, fps: float = 2.0,
         elif p.suffix.lower() == ".svg":
             p.write_text(svg, encoding="utf-8")
         else:
-            raise ValueError(f"cannot write {p.name!r}: use a .svg or .gif file name")
+            raise ValueError(f"cannot write {str(path)!r}: use a .svg or .gif file name")
     return svg
 
 
@@ -127,7 +128,7 @@ def motion_scene(motion: Motion, *, edge_labels: bool = False, vertex_labels: bo
     if fps <= 0:
         raise ValueError("fps (steps per second) must be positive")
     g = motion.graph
-    frame = frame_for(g, width=width, height=height, extra_bottom=24)
+    frame = frame_for(g, title=title, width=width, height=height, extra_bottom=24)
     n = len(motion)
     pre = id_prefix or unique_prefix(g.vertices, g.edges, motion.start_idx, motion.word)
     tr = track(motion, frame)
@@ -269,11 +270,12 @@ def _counter_svg(frame: Frame, n: int, h0: int, total: int, pre: str, kt, common
 
 
 # ------------------------------------------------------------------ GIF
-def frames(motion: Motion, *, frames_per_step: int = 4, edge_labels: bool = False,
-           vertex_labels: bool = True, numbers: bool | None = None, title: str | None = None,
-           width: float | None = None, height: float | None = None, scale: float = 1.0,
-           supersample: int = 3, edge_base: int = 0) -> list:
-    """Pillow RGB images: the start, then ``frames_per_step`` frames per step.
+def iter_frames(motion: Motion, *, frames_per_step: int = 4, edge_labels: bool = False,
+                vertex_labels: bool = True, numbers: bool | None = None, title: str | None = None,
+                width: float | None = None, height: float | None = None, scale: float = 1.0,
+                supersample: int = 3, edge_base: int = 0) -> Iterator:
+    """Pillow RGB images, one at a time: the start, then ``frames_per_step``
+    frames per step (a GIF of thousands of frames need not hold them all).
 
     The graph is painted once (large, then shrunk: smooth lines); each edge's
     glow is a patch painted once; robots are pre-shrunk sprites pasted with
@@ -282,14 +284,15 @@ def frames(motion: Motion, *, frames_per_step: int = 4, edge_labels: bool = Fals
     if frames_per_step < 1:
         raise ValueError("frames_per_step must be at least 1")
     g = motion.graph
-    frame = frame_for(g, width=width, height=height, extra_bottom=24)
+    frame = frame_for(g, title=title, width=width, height=height, extra_bottom=24)
     tr = track(motion, frame)
     base, _ = graph_scene(g, frame=frame, edge_labels=edge_labels, vertex_labels=vertex_labels,
                           title=title, edge_base=edge_base)
     numbered = _numbered(motion, numbers)
     n = len(motion)
+    W, H = check_pixels(frame.width, frame.height, scale)  # an absurd size: an error, not an OOM
+    supersample = supersampling(W, H, supersample)
     S = scale * supersample
-    W, H = max(1, round(frame.width * scale)), max(1, round(frame.height * scale))
 
     def render(items, box, mode="RGB"):
         """items painted over the scene box, as an image at the final scale."""
@@ -347,16 +350,21 @@ def frames(motion: Motion, *, frames_per_step: int = 4, edge_labels: bool = Fals
                                 fill=(34, 34, 34), font=font, anchor="ls")
         return im
 
-    out = [shot(-1, None, 0)]
+    yield shot(-1, None, 0)
     with progress("GIF frames", total=1 + n * frames_per_step) as bar:  # stderr, terminals only
         for st in range(n):
             r, c = tr.robot[st], tr.curve[st]
             for j in range(1, frames_per_step + 1):
                 pos[r] = bezier_point(c, j / frames_per_step)
-                out.append(shot(st, r, st + 1))
+                yield shot(st, r, st + 1)
                 bar.advance()
             pos[r] = c[3]
-    return out
+
+
+def frames(motion: Motion, **kw) -> list:
+    """Pillow RGB images: the start, then ``frames_per_step`` frames per step
+    (the keywords of :func:`iter_frames`)."""
+    return list(iter_frames(motion, **kw))
 
 
 def _item_box(it) -> tuple[float, float, float, float]:
@@ -389,6 +397,18 @@ def default_frames_per_step(steps: int) -> int:
     return 4 if steps <= 100 else 2 if steps <= 300 else 1
 
 
+def _with_white(pal) -> int:
+    """Add pure white to a median-cut palette of at most 254 colours and return
+    its index.  The cut averages white with the pale antialiased pixels around
+    lines, so the GIF's background came out (252, 252, 252): a grey box on a
+    white slide.  Pillow's colour cache may still send white elsewhere, so the
+    caller puts white pixels on this index itself."""
+    colours = pal.getpalette()
+    k = min(len(colours) // 3, 254)  # a padded palette: the cut used at most 254 entries
+    pal.putpalette(colours[:3 * k] + [255, 255, 255])
+    return k
+
+
 def gif(motion: Motion, path: str | Path, *, fps: float = 2.0, hold: float = 1.0,
         frames_per_step: int | None = None, **kw) -> int:
     """Write the motion as an animated GIF; returns the number of frames
@@ -398,35 +418,50 @@ def gif(motion: Motion, path: str | Path, *, fps: float = 2.0, hold: float = 1.0
     Image, _, _ = _pil()
     if frames_per_step is None:
         frames_per_step = default_frames_per_step(len(motion))
-    ims = frames(motion, frames_per_step=frames_per_step, **kw)
+    import numpy as np
+    count = 1 + len(motion) * frames_per_step
+    # frames are made, quantised and thinned one at a time: a GIF of a thousand
+    # steps held every RGB frame at once (3 GB measured for 1000 steps)
+    it = iter_frames(motion, frames_per_step=frames_per_step, **kw)
+    first = next(it)
+    second = next(it, None)
     ms = max(20, round(1000 / (fps * frames_per_step)))  # browsers slow down GIF frames < 20 ms
     hold_ms = max(ms, round(1000 * hold / fps))
-    durations = [ms] * len(ims)
+    durations = [ms] * count
     durations[0] = hold_ms
-    durations[-1] = durations[-1] + hold_ms if len(ims) > 1 else hold_ms
+    durations[-1] = durations[-1] + hold_ms if count > 1 else hold_ms
     # the palette: from the first frame next to a frame with a glow and a ring
-    ref = Image.new("RGB", (ims[0].width * 2, ims[0].height), (255, 255, 255))
-    ref.paste(ims[0], (0, 0))
-    ref.paste(ims[min(len(ims) - 1, 1)], (ims[0].width, 0))
-    pal = ref.quantize(colors=255, method=Image.Quantize.MEDIANCUT, dither=Image.Dither.NONE)
-    ps = [im.quantize(palette=pal, dither=Image.Dither.NONE) for im in ims]
+    ref = Image.new("RGB", (first.width * 2, first.height), (255, 255, 255))
+    ref.paste(first, (0, 0))
+    ref.paste(second if second is not None else first, (first.width, 0))
+    pal = ref.quantize(colors=254, method=Image.Quantize.MEDIANCUT, dither=Image.Dither.NONE)
+    white = _with_white(pal)
+
+    def quantised(im):
+        q = np.asarray(im.quantize(palette=pal, dither=Image.Dither.NONE))
+        a = np.asarray(im)
+        return np.where((a[..., 0] & a[..., 1] & a[..., 2]) == 255, white, q).astype(np.uint8)
+
     # pixels equal to the previous frame become transparent (index 255, unused by
-    # the 255-colour palette): long runs of one index, which LZW stores in little
-    import numpy as np
+    # the palette of at most 255 colours): long runs of one index, which LZW stores in little
     palette = pal.getpalette()
-    out = [ps[0]]
-    prev = np.asarray(ps[0])
-    for im in ps[1:]:
-        cur = np.asarray(im)
+    prev = quantised(first)
+    p0 = Image.fromarray(prev, "P")
+    p0.putpalette(palette)
+
+    out = []
+    for im in itertools.chain([second] if second is not None else [], it):
+        cur = quantised(im)
         d = np.where(cur == prev, 255, cur).astype(np.uint8)
         q = Image.fromarray(d, "P")
         q.putpalette(palette)
         out.append(q)
         prev = cur
+    assert len(out) + 1 == count
     # optimize=False keeps the palette as it is; disposal 1 leaves each frame in place
-    out[0].save(Path(path), format="GIF", save_all=True, append_images=out[1:], duration=durations,
-                loop=0, optimize=False, disposal=1, transparency=255)
-    return len(ims)
+    p0.save(Path(path), format="GIF", save_all=True, append_images=out, duration=durations,
+            loop=0, optimize=False, disposal=1, transparency=255)
+    return count
 
 
 # ------------------------------------------------------------ traces
@@ -438,7 +473,7 @@ def trace_scene(motion: Motion, *, edge_labels: bool = False, vertex_labels: boo
     uses drawn beside the graph's edge in the robot's colour."""
     g = motion.graph
     if frame is None:
-        frame = frame_for(g, width=width, height=height)
+        frame = frame_for(g, title=title, width=width, height=height)
     tr = track(motion, frame)
     base, _ = graph_scene(g, frame=frame, edge_labels=edge_labels, vertex_labels=vertex_labels,
                           title=title, edge_base=edge_base)
@@ -550,7 +585,7 @@ def strip(motion: Motion, path: str | Path | None = None, **kw) -> str:
         elif p.suffix.lower() == ".svg":
             p.write_text(svg, encoding="utf-8")
         else:
-            raise ValueError(f"cannot write {p.name!r}: use a .svg or .png file name")
+            raise ValueError(f"cannot write {str(path)!r}: use a .svg or .png file name")
     return svg
 
 
@@ -568,7 +603,9 @@ def _wrap(text: str, width: int) -> list[str]:
     return lines
 
 
-_EDGE_NUMBERS = re.compile(r"\b(edges?) (\d+(?:(?:, | and |, and )\d+)*)")
+# a number may be followed by "backwards" (a loop edge run against its direction,
+# as narration writes "(edges 3 backwards, 0, 1)"): the numbers after it count too
+_EDGE_NUMBERS = re.compile(r"\b(edges?) (\d+(?: backwards)?(?:(?:, | and |, and )\d+(?: backwards)?)*)")
 
 
 def _renumbered(text: str, base: int) -> str:
@@ -577,6 +614,8 @@ def _renumbered(text: str, base: int) -> str:
 
     >>> _renumbered("two robots swap at v using edges 2, 1, 0; edge 4 (a - b)", 1)
     'two robots swap at v using edges 3, 2, 1; edge 5 (a - b)'
+    >>> _renumbered("the closed walk v - v - w - v (edges 3 backwards, 0, 1)", 1)
+    'the closed walk v - v - w - v (edges 4 backwards, 1, 2)'
     """
     if not base:
         return text
@@ -612,7 +651,7 @@ def generator_sheet(presentation, path: str | Path | None = None, *, columns: in
     gens = list(presentation.generators)
     suffix = Path(path).suffix.lower() if path is not None else ".svg"
     if suffix not in (".svg", ".png"):  # before drawing every generator
-        raise ValueError(f"cannot write {Path(path).name!r}: use a .svg or .png file name")
+        raise ValueError(f"cannot write {str(path)!r}: use a .svg or .png file name")
     if animated is None:
         animated = suffix == ".svg"
     cols = columns or max(1, min(4, math.ceil(math.sqrt(len(gens) or 1))))

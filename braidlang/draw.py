@@ -21,18 +21,21 @@ import math
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Iterable, Sequence
-from xml.sax.saxutils import escape
+import re
+from xml.sax.saxutils import escape as _escape
 
 from .english import configuration
 from .graph import Graph
-from .layout import Cubic, Layout, Point, bezier_point, bezier_tangent, is_straight, layout
+from .layout import Cubic, Layout, Point, bezier_point, bezier_tangent, is_straight, label_candidates, layout
 
 # ------------------------------------------------------------------ colours
 INK = "#222222"
 EDGE = "#6b6b6b"
 HIGHLIGHT = "#ffb000"
+# the tenth colour is navy, not the usual grey: a grey robot read as one of the
+# grey vertices of degree 2 (#8a8a8a), only a little bigger
 _PALETTE = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#17becf",
-            "#8c564b", "#e377c2", "#bcbd22", "#7f7f7f"]
+            "#8c564b", "#e377c2", "#bcbd22", "#393b79"]
 
 
 def robot_colour(i: int) -> str:
@@ -113,15 +116,17 @@ class Frame:
     robot_r: float
     font: float
     small_r: float
+    title_lines: list[str] = field(default_factory=list)  # the title, wrapped to the width
 
 
 def place(L: Layout, *, width: float | None = None, height: float | None = None,
           unit_px: float = 110.0, margin: float | None = None, max_side: float = 960.0,
-          extra_bottom: float = 0.0, labels: Sequence[str] = ()) -> Frame:
+          extra_bottom: float = 0.0, labels: Sequence[str] = (), extra_top: float = 0.0) -> Frame:
     """Scale and shift a layout onto a canvas (y grows downwards, as in SVG).
     Without a size the canvas follows the layout at ``unit_px`` pixels per
     original edge, capped at ``max_side``; the margin leaves room for the
-    longest of ``labels`` (the vertex names)."""
+    longest of ``labels`` (the vertex names); ``extra_top`` and
+    ``extra_bottom`` are bands kept free of the graph (a title, a counter)."""
     if margin is None:
         longest = max((len(x) for x in labels), default=1)
         margin = min(80.0, 30.0 + 3.6 * longest)
@@ -134,21 +139,22 @@ def place(L: Layout, *, width: float | None = None, height: float | None = None,
         s = min(s, (max_side - 2 * margin) / w, (max_side - 2 * margin) / h)
         if x1 - x0 < 1e-6 and y1 - y0 < 1e-6:
             s = unit_px
-        width, height = w * s + 2 * margin, h * s + 2 * margin + extra_bottom
+        width, height = w * s + 2 * margin, h * s + 2 * margin + extra_bottom + extra_top
         width = max(width, 160.0)
-        height = max(height, 100.0 + extra_bottom)
+        height = max(height, 100.0 + extra_bottom + extra_top)
     elif width is None:
-        width = (height - 2 * margin - extra_bottom) * w / h + 2 * margin  # type: ignore[operator]
+        width = (height - 2 * margin - extra_bottom - extra_top) * w / h + 2 * margin  # type: ignore[operator]
+        width = max(width, 2 * margin + 1)
     elif height is None:
-        height = (width - 2 * margin) * h / w + 2 * margin + extra_bottom
+        height = (width - 2 * margin) * h / w + 2 * margin + extra_bottom + extra_top
     width, height = float(math.ceil(width)), float(math.ceil(height))  # type: ignore[arg-type]
-    margin = min(margin, 0.25 * width, 0.25 * max(1.0, height - extra_bottom))
-    avail_h = max(1.0, height - 2 * margin - extra_bottom)
+    margin = min(margin, 0.25 * width, 0.25 * max(1.0, height - extra_bottom - extra_top))
+    avail_h = max(1.0, height - 2 * margin - extra_bottom - extra_top)
     s = min((width - 2 * margin) / w, avail_h / h)
     if x1 - x0 < 1e-6 and y1 - y0 < 1e-6:
         s = unit_px
     dx = width / 2 - s * (x0 + x1) / 2
-    dy = margin + avail_h / 2 - s * (y0 + y1) / 2
+    dy = margin + extra_top + avail_h / 2 - s * (y0 + y1) / 2
     P = L.transformed(s, dx, dy)
     # a subdivision's pieces may be much shorter than the original edges
     piece = _min_piece(P)
@@ -159,11 +165,52 @@ def place(L: Layout, *, width: float | None = None, height: float | None = None,
                  max(2.0, min(3.5, 0.12 * piece)))
 
 
-def frame_for(graph: Graph, **kw) -> Frame:
+TITLE_SIZE = 12.0
+TITLE_LINE = 15.0
+
+
+def wrap_title(title: str, width: float, size: float = TITLE_SIZE) -> list[str]:
+    """``title`` in lines that fit ``width`` pixels (about 0.6 em a character),
+    broken at spaces; a word longer than a line stays whole.
+
+    >>> wrap_title("the braid group of the triod", 160)
+    ['the braid group of', 'the triod']
+    """
+    per = max(8, int((width - 16) / (0.6 * size)))
+    lines: list[str] = []
+    for para in str(title).split("\n"):
+        cur = ""
+        for word in para.split(" "):
+            if cur and len(cur) + 1 + len(word) > per:
+                lines.append(cur)
+                cur = word
+            else:
+                cur = f"{cur} {word}" if cur else word
+        lines.append(cur)
+    return lines
+
+
+def frame_for(graph: Graph, title: str | None = None, **kw) -> Frame:
     """The graph's layout placed on a canvas (see :func:`place`), with room
-    for its vertex names."""
+    for its vertex names and, above the graph, for ``title`` wrapped to the
+    canvas width (a title used to be painted over the top of the graph)."""
     L = layout(graph)
-    return place(L, labels=[v for v, o in zip(graph.vertices, L.original) if o], **kw)
+    labels = [v for v, o in zip(graph.vertices, L.original) if o]
+    if "max_side" not in kw and len(labels) > 150:
+        # hundreds of names do not fit 960 pixels: let big graphs have a bigger canvas
+        kw["max_side"] = min(2400.0, 960.0 * math.sqrt(len(labels) / 150))
+    if not title:
+        return place(L, labels=labels, **kw)
+    extra = kw.pop("extra_top", 0.0)
+    lines = wrap_title(title, place(L, labels=labels, **kw).width)
+    for _ in range(3):  # the width may change with the band (a fixed height): wrap again
+        f = place(L, labels=labels, extra_top=extra + TITLE_LINE * len(lines) + 8, **kw)
+        again = wrap_title(title, f.width)
+        if len(again) == len(lines):
+            break
+        lines = again
+    f.title_lines = again
+    return f
 
 
 def _min_piece(L: Layout) -> float:
@@ -192,7 +239,7 @@ def graph_scene(graph: Graph, *, frame: Frame | None = None, edge_labels: bool =
     tooltips number edges from ``edge_base``: 0 as in the library and JSON, 1
     as in the language (``Edges(G)[k]``)."""
     if frame is None:
-        frame = frame_for(graph, **place_args)
+        frame = frame_for(graph, title=title, **place_args)
     L = frame.layout
     sc = Scene(frame.width, frame.height, title=title)
     sub = not all(L.original)
@@ -225,22 +272,77 @@ def graph_scene(graph: Graph, *, frame: Frame | None = None, edge_labels: bool =
         else:
             sc.add(Circle(x, y, frame.small_r, "#9a9a9a", None, 0.0, "vertex subdivision", tip))
     if vertex_labels:
+        free = _LabelSpace(frame)
         for i, (x, y) in enumerate(L.pos):
             if not L.original[i] and not subdivision_labels:
                 continue
-            dx, dy = L.label_dir[i] if L.label_dir else (0.7, -0.7)
             size = frame.font if L.original[i] else frame.font * 0.75
             name = graph.vertices[i]
             # clear the robot's disc by the text's half-width sideways, half-height up/down
             ox = frame.robot_r + 2 + 0.3 * size * len(name)
             oy = frame.robot_r + 2 + 0.45 * size
+            dirs = label_candidates(graph, L, i) if L.label_dir else [(0.7, -0.7)]
+            dx, dy = free.best(i, x, y, dirs, ox, oy, 0.3 * size * len(name), 0.4 * size)
             # text baseline sits low: shift by a third of the size to centre it
             sc.add(Text(x + dx * ox, y + dy * oy + size * 0.35, name, size,
                         INK if L.original[i] else "#777777", "middle", bold=L.original[i] and sub,
                         halo=True, cls="vertex-label"))
     if title:
-        sc.add(Text(8, 16, title, 12, INK, "start", cls="title"))
+        for t, line in enumerate(frame.title_lines or wrap_title(title, frame.width)):
+            sc.add(Text(8, 16 + TITLE_LINE * t, line, TITLE_SIZE, INK, "start", cls="title"))
     return sc, frame
+
+
+class _LabelSpace:
+    """Where vertex names already are, for placing the next one: the first of
+    its candidate directions whose box meets no placed name and no other
+    vertex, else the one that meets fewest (big trees put names on names when
+    each simply took the widest gap).  A grid of buckets keeps it linear."""
+
+    def __init__(self, frame: Frame):
+        self.pos = frame.layout.pos
+        self.r = max(frame.vertex_r * 1.15, frame.robot_r * 0.8)
+        self.cell = max(24.0, 4 * frame.font)
+        self.boxes: dict[tuple[int, int], list[tuple[float, float, float, float]]] = {}
+        self.dots: dict[tuple[int, int], list[int]] = {}
+        for v, (x, y) in enumerate(self.pos):
+            self.dots.setdefault(self._key(x, y), []).append(v)
+
+    def _key(self, x: float, y: float) -> tuple[int, int]:
+        return (math.floor(x / self.cell), math.floor(y / self.cell))
+
+    def _keys(self, b: tuple[float, float, float, float]):
+        (i0, j0), (i1, j1) = self._key(b[0] - self.r, b[1] - self.r), self._key(b[2] + self.r, b[3] + self.r)
+        return [(i, j) for i in range(i0, i1 + 1) for j in range(j0, j1 + 1)]
+
+    def _hits(self, v: int, b: tuple[float, float, float, float]) -> int:
+        n = 0
+        for key in self._keys(b):
+            for o in self.boxes.get(key, ()):
+                n += o[0] < b[2] and b[0] < o[2] and o[1] < b[3] and b[1] < o[3]
+            for w in self.dots.get(key, ()):
+                if w != v:
+                    cx, cy = self.pos[w]
+                    px, py = min(max(cx, b[0]), b[2]), min(max(cy, b[1]), b[3])
+                    n += (px - cx) ** 2 + (py - cy) ** 2 < self.r ** 2
+        return n
+
+    def best(self, v: int, x: float, y: float, dirs: Sequence[Point], ox: float, oy: float,
+             hw: float, hh: float) -> Point:
+        """The direction for v's name (half-width hw, half-height hh), recorded as taken."""
+        choice, box, fewest = None, None, None
+        for dx, dy in dirs:
+            cx, cy = x + dx * ox, y + dy * oy
+            b = (cx - hw, cy - hh, cx + hw, cy + hh)
+            n = self._hits(v, b)
+            if fewest is None or n < fewest:
+                choice, box, fewest = (dx, dy), b, n
+            if n == 0:
+                break
+        assert choice is not None and box is not None
+        for key in self._keys(box):
+            self.boxes.setdefault(key, []).append(box)
+        return choice
 
 
 def _edge_label(sc: Scene, frame: Frame, k: int, c: Cubic, labels: list, edge_base: int = 0) -> None:
@@ -346,7 +448,7 @@ def write(sc: Scene, path: str | Path, svg: str | None = None, *, scale: float =
     elif suf == ".png":
         to_image(sc, scale=scale).save(p, format="PNG", optimize=True)
     else:
-        raise ValueError(f"cannot write {p.name!r}: use a .svg or .png file name")
+        raise ValueError(f"cannot write {str(path)!r}: use a .svg or .png file name")
 
 
 # -------------------------------------------------------------------- SVG
@@ -370,6 +472,20 @@ def path_d(pieces: Sequence[Cubic]) -> str:
             out.append("C" + " ".join(f"{fmt(p[0])},{fmt(p[1])}" for p in c[1:]))
         cur = c[3]
     return "".join(out)
+
+
+_NOT_XML = re.compile("[\x00-\x08\x0b\x0c\x0e-\x1f\ufffe\uffff\ud800-\udfff]")
+
+
+def escape(text: str) -> str:
+    """Text for an SVG element: ``&``, ``<``, ``>`` escaped, and characters
+    XML 1.0 forbids (control characters a vertex name may hold) shown as
+    U+FFFD, so the file stays well-formed.
+
+    >>> escape('a<b & "c"\x01')
+    'a&lt;b &amp; "c"\ufffd'
+    """
+    return _NOT_XML.sub("\ufffd", _escape(str(text)))
 
 
 STYLE = ("text{font-family:'DejaVu Sans',Verdana,Arial,sans-serif}"
@@ -531,9 +647,44 @@ def paint(img, items: Iterable, s: float, origin: tuple[float, float] = (0.0, 0.
                    anchor=anchor, **kw)
 
 
+MAX_PIXELS = 50_000_000  # a PNG/GIF frame larger than this (about 7000 x 7000) is refused
+_PAINT_PIXELS = 60_000_000  # the supersampled canvas is kept below this (memory)
+
+
+def check_pixels(width: float, height: float, scale: float = 1.0) -> tuple[int, int]:
+    """The pixel size of a raster picture of a ``width`` x ``height`` scene at
+    ``scale``; a ValueError that says so instead of running out of memory when
+    it is absurdly large.
+
+    >>> check_pixels(300, 200, 2.0)
+    (600, 400)
+    >>> check_pixels(100000, 100000)
+    Traceback (most recent call last):
+    ...
+    ValueError: the picture would be 100000 x 100000 pixels, more than 50 million: give a smaller width, height or scale
+    """
+    if not scale > 0 or not math.isfinite(scale):
+        raise ValueError(f"the scale must be a positive number, not {scale!r}")
+    w, h = max(1, round(width * scale)), max(1, round(height * scale))
+    if w * h > MAX_PIXELS:
+        raise ValueError(f"the picture would be {w} x {h} pixels, more than {MAX_PIXELS // 10**6} "
+                         f"million: give a smaller width, height or scale")
+    return w, h
+
+
+def supersampling(w: int, h: int, wanted: int = 3) -> int:
+    """The supersampling factor for a ``w`` x ``h`` raster: ``wanted``, less for
+    big pictures so that the canvas painted on stays within memory."""
+    f = max(1, wanted)
+    while f > 1 and w * h * f * f > _PAINT_PIXELS:
+        f -= 1
+    return f
+
+
 def to_image(sc: Scene, *, scale: float = 1.0, supersample: int = 3):
     """The scene as a Pillow RGB image (painted large, then shrunk, for smooth edges)."""
     Image, _, _ = _pil()
+    supersample = supersampling(*check_pixels(sc.width, sc.height, scale), supersample)
     s = scale * supersample
     img = Image.new("RGB", (max(1, round(sc.width * s)), max(1, round(sc.height * s))), (255, 255, 255))
     paint(img, sc.items, s)

@@ -19,6 +19,7 @@ and ``.relators`` is a presentation.
 """
 from __future__ import annotations
 
+import math
 import re
 from typing import Any, Sequence
 
@@ -31,6 +32,8 @@ def latex_name(name: str) -> str:
 
     >>> latex_name("g1"), latex_name("x12"), latex_name("a"), latex_name("swap_v")
     ('g_1', 'x_{12}', 'a', '\\mathrm{swap\\_v}')
+    >>> print(latex_name("a^b~c d"), latex_name("50%#"))
+    \mathrm{a\hat{}b\sim c\ d} \mathrm{50\%\#}
     """
     m = re.fullmatch(r"([A-Za-z]+)_?([0-9]+)", name)
     if m:
@@ -40,8 +43,14 @@ def latex_name(name: str) -> str:
         return name
     if re.fullmatch(r"\\?[A-Za-z]+", name) and len(name) > 1 and name.startswith("\\"):
         return name  # already a LaTeX command such as \sigma
-    esc = re.sub(r"([_&%$#{}])", r"\\\1", name)
-    return r"\mathrm{" + esc + "}"
+    return r"\mathrm{" + "".join(_MATHRM.get(c, c) for c in name) + "}"
+
+
+# characters that mean something to TeX, as \mathrm{} can print them without
+# packages (``~`` and ``^`` were a space and a superscript, a backslash started
+# an unknown command, and spaces vanished in math mode)
+_MATHRM = {c: "\\" + c for c in "_&%$#{}"}
+_MATHRM.update({"\\": r"\backslash ", "~": r"\sim ", "^": r"\hat{}", " ": r"\ "})
 
 
 def _letters_and_names(word: Any, names: Sequence[str] | None) -> tuple[list[int], list[str] | None]:
@@ -240,3 +249,70 @@ def word_repr_latex(word: Any) -> str:
 def presentation_repr_latex(presentation: Any) -> str:
     """``Presentation._repr_latex_``: between dollars, at most 60 relators shown."""
     return "$" + latex_presentation(presentation, max_relators=60) + "$"
+
+
+# ------------------------------------------------------------------ TikZ
+_TEXT = {"\\": r"\textbackslash{}", "{": r"\{", "}": r"\}", "$": r"\$", "&": r"\&", "#": r"\#",
+         "^": r"\textasciicircum{}", "_": r"\_", "~": r"\textasciitilde{}", "%": r"\%"}
+
+
+def latex_text(text: str) -> str:
+    r"""``text`` for LaTeX's text mode: the ten special characters escaped.
+
+    >>> print(latex_text("a_1 & b#2 ~ 50% {x} $y$ ^ \\"))
+    a\_1 \& b\#2 \textasciitilde{} 50\% \{x\} \$y\$ \textasciicircum{} \textbackslash{}
+    """
+    return "".join(_TEXT.get(c, c) for c in str(text))
+
+
+def tikz(graph: Any, config: Sequence[str] | None = None, *, unit_cm: float = 1.5,
+         vertex_labels: bool = True, edge_labels: bool = False, edge_base: int = 0) -> str:
+    r"""The graph as a TikZ picture for a paper (``\usepackage{tikz}``), drawn
+    as :func:`braidlang.draw.draw` draws it: the same layout, every edge the
+    same cubic curve (so loops and multiple edges stay apart), vertex names in
+    text mode with LaTeX's special characters escaped, robots at ``config``
+    as coloured discs.  ``unit_cm`` is the length of a typical edge.
+
+    >>> from braidlang.graph import Graph
+    >>> G = Graph.from_edges(["a_1", "b&c"], [("a_1", "b&c"), ("b&c", "b&c")])
+    >>> t = tikz(G, ["a_1"])
+    >>> t.count(r"\draw[edge]"), "{a\\_1}" in t, "{b\\&c}" in t, t.count(r"\filldraw[robot")
+    (2, True, True, 1)
+    """
+    from .draw import config_indices, robot_colour
+    from .layout import layout
+
+    L = layout(graph)
+    s = unit_cm / (L.unit or 1.0)
+
+    def num(x: float) -> str:
+        t = f"{x:.3f}"
+        return "0.000" if t == "-0.000" else t
+
+    def pt(p) -> str:  # TikZ's y grows upwards
+        return f"({num(p[0] * s)},{num(-p[1] * s)})"
+
+    idx = config_indices(graph, config) if config is not None else []
+    lines = [r"\begin{tikzpicture}[edge/.style={draw=black!60, line width=0.8pt},",
+             r"  vertex/.style={circle, fill=black, inner sep=0pt, minimum size=4pt},",
+             r"  name/.style={font=\small}, robot/.style={draw=white, line width=0.6pt}]"]
+    for r in range(len(idx)):
+        lines.append(rf"\definecolor{{robot{r + 1}}}{{HTML}}{{{robot_colour(r)[1:].upper()}}}")
+    for k, c in enumerate(L.curves):
+        label = ""
+        if edge_labels:
+            label = (rf" node[pos=0.5, fill=white, inner sep=1pt, font=\scriptsize] "
+                     rf"{{{k + edge_base}}}")
+        lines.append(rf"\draw[edge] {pt(c[0])} .. controls {pt(c[1])} and {pt(c[2])} .. {pt(c[3])}{label};")
+    for i, p in enumerate(L.pos):
+        opts = "vertex" if L.original[i] else "vertex, minimum size=2pt, fill=black!40"
+        if vertex_labels and L.original[i]:
+            dx, dy = L.label_dir[i] if L.label_dir else (0.7, -0.7)
+            ang = round(math.degrees(math.atan2(-dy, dx))) % 360  # away from the edges
+            # braces: a name may hold commas or brackets (grid vertices 1,1)
+            opts += f", label={{[name]{ang}:{{{latex_text(graph.vertices[i])}}}}}"
+        lines.append(rf"\node[{opts}] (v{i}) at {pt(p)} {{}};")
+    for r, v in enumerate(idx):
+        lines.append(rf"\filldraw[robot, fill=robot{r + 1}] (v{v}) circle (3.5pt);")
+    lines.append(r"\end{tikzpicture}")
+    return "\n".join(lines) + "\n"

@@ -191,6 +191,13 @@ def _component_positions(graph: Graph, vs: list[int], seed: int) -> dict[int, Po
         return {v: (float(x), float(y)) for v, (x, y) in zip(vs, arr)}
     planar = nx.check_planarity(g)[0]
     candidates = []
+    if len(vs) > 200 and nx.is_tree(g):
+        # measured on random trees of 200-500 vertices: stress and force drawings
+        # always cross (20-160 crossings) and lose to the radial one, after
+        # 1-9 s of work; draw big trees radially at once
+        p = _radial_tree(g)
+        arr = _normalised(np.array([p[i] for i in vs], dtype=float), vs, pairs)
+        return {v: (float(x), float(y)) for v, (x, y) in zip(vs, arr)}
     if len(vs) <= 600:
         candidates.append(lambda: _stress(g))
     if planar:
@@ -255,6 +262,13 @@ def _normalised(arr: np.ndarray, vs: list[int], pairs: np.ndarray) -> np.ndarray
         if th is not None:
             c, s_ = math.cos(th), math.sin(th)
             arr = np.stack([c * arr[:, 0] + s_ * arr[:, 1], -s_ * arr[:, 0] + c * arr[:, 1]], axis=1)
+        # read like text: the first vertex left of and above the last (a path
+        # 1 - 2 - 3 from left to right, grid vertex 1,1 at the top left)
+        tol = 1e-6 * (float(np.abs(arr).max()) + 1.0)
+        if arr[0, 0] > arr[-1, 0] + tol:
+            arr = arr * np.array([-1.0, 1.0])
+        if arr[0, 1] > arr[-1, 1] + tol:
+            arr = arr * np.array([1.0, -1.0])
     idx = {v: t for t, v in enumerate(vs)}
     if len(pairs):
         lens = [np.hypot(*(arr[idx[a]] - arr[idx[b]])) for a, b in pairs]
@@ -620,20 +634,69 @@ def _spread_in_gap(angles: list[float], count: int) -> list[float]:
     return [start + best * (t + 1) / (count + 1) for t in range(count)]
 
 
+def _edge_angles(graph: Graph, L: Layout, v: int) -> list[float]:
+    """The directions in which the edges leave v (a loop counts twice)."""
+    angles = []
+    for k in graph.incident[v]:
+        c = L.curves[k]
+        if graph.ends[k][0] == v:
+            angles.append(math.atan2(c[1][1] - c[0][1], c[1][0] - c[0][0]))
+        if graph.ends[k][1] == v:
+            angles.append(math.atan2(c[2][1] - c[3][1], c[2][0] - c[3][0]))
+    return angles
+
+
+def _gaps(angles: list[float]) -> list[tuple[float, float]]:
+    """The angular gaps between consecutive directions, as (width, start), in
+    the order of their starts."""
+    a = sorted(x % (2 * math.pi) for x in angles)
+    return [((a[i + 1] if i + 1 < len(a) else a[0] + 2 * math.pi) - a[i], a[i]) for i in range(len(a))]
+
+
+def label_candidates(graph: Graph, L: Layout, v: int) -> list[Point]:
+    """Directions for v's name, best first: the middle of each angular gap
+    between its edges (widest gap first), then the eight compass directions
+    (up-right first) that do not point along an edge.  The first is
+    ``L.label_dir[v]`` when that is set.
+
+    >>> from braidlang.families import path_graph
+    >>> P = path_graph(2)                  # 1 - 2 - 3, drawn left to right
+    >>> [tuple(round(c, 2) + 0.0 for c in d) for d in label_candidates(P, layout(P), 1)][:3]
+    [(0.0, -1.0), (0.0, 1.0), (0.71, -0.71)]
+    """
+    angles = _edge_angles(graph, L, v)
+    out: list[Point] = []
+    if L.label_dir and v < len(L.label_dir):
+        out.append(L.label_dir[v])
+    for width, start in sorted(_gaps(angles), key=lambda g: -g[0]):
+        if width > 0.35:  # a gap too narrow for a name is no candidate
+            th = start + width / 2
+            out.append((math.cos(th), math.sin(th)))
+    # y grows downwards: -45 degrees is up-right
+    for deg in (-45, 45, -135, 135, 0, 180, -90, 90):
+        th = math.radians(deg)
+        if all(abs(math.remainder(th - x, 2 * math.pi)) > 0.3 for x in angles):
+            out.append((math.cos(th), math.sin(th)))
+    kept: list[Point] = []
+    for d in out:  # without near-duplicates
+        if all(d[0] * e[0] + d[1] * e[1] < 0.98 for e in kept):
+            kept.append(d)
+    return kept
+
+
 def _label_dirs(graph: Graph, L: Layout) -> list[Point]:
     out = []
     for v in range(graph.num_vertices):
-        angles = []
-        for k in graph.incident[v]:
-            c = L.curves[k]
-            if graph.ends[k][0] == v:
-                angles.append(math.atan2(c[1][1] - c[0][1], c[1][0] - c[0][0]))
-            if graph.ends[k][1] == v:
-                angles.append(math.atan2(c[2][1] - c[3][1], c[2][0] - c[3][0]))
+        angles = _edge_angles(graph, L, v)
         if not angles:
             th = -math.pi / 4
         else:
-            th = _spread_in_gap(angles, 1)[0]
+            # the widest gap; of gaps nearly as wide (a path, a grid), the one
+            # nearest up-right, so that names do not go up or down by rounding
+            gaps = _gaps(angles)
+            widest = max(g for g, _ in gaps)
+            mids = [st + g / 2 for g, st in gaps if g >= widest * 0.95]
+            th = min(mids, key=lambda m: (abs(math.remainder(m + math.pi / 4, 2 * math.pi)), m))
         out.append((math.cos(th), math.sin(th)))
     return out
 

@@ -39,6 +39,7 @@ from collections import Counter
 from dataclasses import dataclass, field
 from typing import Callable, Sequence
 
+from .english import listing
 from .graph import Graph
 from .homotopy import Pile
 from .motion import Motion
@@ -356,17 +357,15 @@ def vertex_label(name: str) -> str:
 
 
 def _listing(items: Sequence[str], level: int = 2, keep: int = 2) -> str:
-    """``a, b, c`` at level 2, ``a, b and 3 more`` below; ``a and b`` for two.
+    """``a, b and c`` at level 2, ``a, b and 3 more`` below; ``a and b`` for two.
 
-    >>> _listing(["a", "b"]), _listing(["a", "b", "c", "d"], 1)
-    ('a and b', 'a, b and 2 more')
+    >>> _listing(["a", "b"]), _listing(["a", "b", "c", "d"], 1), _listing(["a", "b", "c"])
+    ('a and b', 'a, b and 2 more', 'a, b and c')
     """
     items = list(items)
     if level < 2 and len(items) > keep + 1:
         return ", ".join(items[:keep]) + f" and {len(items) - keep} more"
-    if len(items) == 2:
-        return f"{items[0]} and {items[1]}"
-    return ", ".join(items)
+    return listing(items)  # "the robots at a, b and c step aside", as English has it
 
 
 class _Clause:
@@ -480,7 +479,7 @@ def _clauses(N: Narrative, edge_base: int) -> list[_Clause]:
             return f"robots {_listing([str(r + 1) for r in rs], level)} stay at {_listing(where, level)}"
         return f"the others stay at {_listing(where, level)}"
 
-    if N.ordered and N.is_loop and any(N.walks):
+    if N.ordered and N.is_loop and any(N.walks) and len(N.walks) > 1:  # "every robot" of one says little
         out.append(_Clause(lambda level: "every robot returns to its start" if level else "",
                            spare=True))
     for cyc, w, passing in zip(N.cycles, N.around, N.passing):
