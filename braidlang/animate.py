@@ -20,7 +20,6 @@ from __future__ import annotations
 
 import itertools
 import math
-import re
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Iterable, Iterator, Sequence
@@ -29,7 +28,7 @@ from xml.sax.saxutils import escape
 from .draw import (HIGHLIGHT, INK, Circle, Curve, Frame, Raw, Scene, Text, _pil, check_pixels, fmt, frame_for,
                    graph_scene, item_svg, paint, path_d, place, robot_colour, robot_items, supersampling,
                    to_svg, unique_prefix, write)
-from .english import counted
+from .english import counted, renumber_edges
 from .layout import Cubic, bezier_point, is_straight, layout
 from .motion import Motion
 from .progress import progress
@@ -605,25 +604,6 @@ def _wrap(text: str, width: int) -> list[str]:
 
 # a number may be followed by "backwards" (a loop edge run against its direction,
 # as narration writes "(edges 3 backwards, 0, 1)"): the numbers after it count too
-_EDGE_NUMBERS = re.compile(r"\b(edges?) (\d+(?: backwards)?(?:(?:, | and |, and )\d+(?: backwards)?)*)")
-
-
-def _renumbered(text: str, base: int) -> str:
-    """``text`` with "edge 3", "edges 2, 1, 0", "loop edge 4" counted from ``base``
-    instead of 0 (the same rule as the language's ``one_based``).
-
-    >>> _renumbered("two robots swap at v using edges 2, 1, 0; edge 4 (a - b)", 1)
-    'two robots swap at v using edges 3, 2, 1; edge 5 (a - b)'
-    >>> _renumbered("the closed walk v - v - w - v (edges 3 backwards, 0, 1)", 1)
-    'the closed walk v - v - w - v (edges 4 backwards, 1, 2)'
-    """
-    if not base:
-        return text
-    return _EDGE_NUMBERS.sub(
-        lambda m: f"{m.group(1)} " + re.sub(r"\d+", lambda d: str(int(d.group()) + base), m.group(2)),
-        text)
-
-
 def _cut(lines: list[str], keep: int) -> list[str]:
     """The first ``keep`` lines; the last of them ends in an ellipsis when
     lines were left out, so a cut description does not read as complete."""
@@ -665,7 +645,7 @@ def generator_sheet(presentation, path: str | Path | None = None, *, columns: in
         m = getattr(gen, "motion", None)
         cx, cy = (i % cols) * cell, (i // cols) * (cell + text_h)
         name = getattr(gen, "name", f"g{i + 1}")
-        desc = _renumbered(getattr(gen, "description", "") or "", edge_base)
+        desc = renumber_edges(getattr(gen, "description", "") or "", edge_base)
         if m is None:  # e.g. a presentation read from GAP text: no motion to show
             sheet.add(Text(cx + cell / 2, cy + cell / 2, "(no motion)", 11, "#777777", "middle"))
             sheet.add(Text(cx + cell / 2, cy + cell + 14, name, 12, INK, "middle", bold=True))

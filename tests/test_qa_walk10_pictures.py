@@ -188,14 +188,15 @@ def test_errors_name_the_path_the_user_gave(tmp_path):
 
 # ------------------------------------------- renumbered sheet descriptions
 def test_generator_sheet_renumbers_every_edge_after_a_backwards_loop():
-    from braidlang.animate import _renumbered, generator_sheet
+    from braidlang.animate import generator_sheet
+    from braidlang.english import renumber_edges
     G = Graph.from_edges(["v", "w", "x"], [("v", "w"), ("w", "x"), ("x", "v"), ("v", "v")])
     m = Motion(G, ["v"], [-4, 1, 2, 3])  # the loop edge 3 backwards, then round the triangle
     text = narrate(m)
     assert text.endswith("(edges 3 backwards, 0, 1, 2)")
     # only the number before "backwards" used to be shifted: "edges 4 backwards, 0, 1, 2"
-    assert _renumbered(text, 1).endswith("(edges 4 backwards, 1, 2, 3)")
-    assert narrate(m, edge_base=1) == _renumbered(text, 1)
+    assert renumber_edges(text, 1).endswith("(edges 4 backwards, 1, 2, 3)")
+    assert narrate(m, edge_base=1) == renumber_edges(text, 1)
     gen = type("Gen", (), {"name": "g1", "motion": m, "description": text})()
     sheet = generator_sheet(type("P", (), {"generators": [gen]})(), edge_base=1)
     words = " ".join(t.text or "" for t in ET.fromstring(sheet).iter(SVG + "text"))

@@ -21,7 +21,7 @@ import json
 from contextlib import contextmanager
 from typing import Any
 
-from ..english import listing
+from ..english import listing, renumber_edges
 from .builtins_core import builtin, is_int, nargs, want_int, want_list, want_str
 from .evaluator import LanguageError
 from .values import NO_VALUE, Fail, GroupWord, Range, Record, type_name, view
@@ -121,7 +121,6 @@ def word_motion(w: GroupWord):
     return loop_of(P, w.letters)
 
 
-_EDGE_NUMBERS = None
 
 
 def one_based(text: str) -> str:
@@ -133,16 +132,10 @@ def one_based(text: str) -> str:
     'two robots swap at v using edges 3, 2, 1; edge 5 (a - b)'
     >>> one_based("no edge joins them: edges [0, 1] of the motion")
     'no edge joins them: edges [1, 2] of the motion'
+    >>> one_based("the closed walk v - v - w - v (edges 3 backwards, 0, 1)")
+    'the closed walk v - v - w - v (edges 4 backwards, 1, 2)'
     """
-    global _EDGE_NUMBERS
-    import re
-    if _EDGE_NUMBERS is None:
-        _EDGE_NUMBERS = re.compile(r"\b(edges?) (\[?\d+(?:(?:, | and |, and )\d+)*\]?)")
-
-    def shift(m):
-        nums = re.sub(r"\d+", lambda d: str(int(d.group()) + 1), m.group(2))
-        return f"{m.group(1)} {nums}"
-    return _EDGE_NUMBERS.sub(shift, text)
+    return renumber_edges(text, 1)
 
 
 def gw(P, letters) -> GroupWord:
