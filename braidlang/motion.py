@@ -464,19 +464,31 @@ class Motion:
     def describe(self, limit: int | None = None, *, edge_base: int = 0) -> str:
         """One line per step, e.g. ``robot at a moves along edge 3 to v``; edges are
         numbered from ``edge_base`` (the language numbers them from 1)."""
-        g = self.graph
         lines = []
-        for s, (r, a, b, k) in enumerate(self.steps()):
+        for s, step in enumerate(self.steps()):
             if limit is not None and s >= limit:
                 more = len(self.word) - limit
                 lines.append(f"... ({more} more step{'s' if more != 1 else ''})")
                 break
-            who = f"robot {r + 1} at {g.name(a)}" if self.ordered else f"robot at {g.name(a)}"
-            if a == b:
-                lines.append(f"{who} runs around loop edge {k + edge_base}")
-            else:
-                lines.append(f"{who} moves along edge {k + edge_base} to {g.name(b)}")
+            lines.append(self.step_text(step, self.word[s] < 0, edge_base))
         return "\n".join(lines) if lines else f"the robots stay at {configuration(self.start)}"
+
+    def step_text(self, step: tuple[int, int, int, int], backwards: bool = False,
+                  edge_base: int = 0) -> str:
+        """One step of :meth:`steps` in words; ``backwards``: a loop edge run
+        against its stored direction (the other steps say where they go).
+
+        >>> G = Graph.from_edges(["v", "w"], [("v", "w"), ("v", "v")])
+        >>> m = Motion(G, ["v"], [-2, 1])
+        >>> [m.step_text(s, x < 0) for s, x in zip(m.steps(), m.word)]
+        ['robot at v runs around loop edge 1 backwards', 'robot at v moves along edge 0 to w']
+        """
+        r, a, b, k = step
+        g = self.graph
+        who = f"robot {r + 1} at {g.name(a)}" if self.ordered else f"robot at {g.name(a)}"
+        if a == b:
+            return f"{who} runs around loop edge {k + edge_base}" + (" backwards" if backwards else "")
+        return f"{who} moves along edge {k + edge_base} to {g.name(b)}"
 
     def __repr__(self) -> str:
         kind = "ordered motion" if self.ordered else "motion"

@@ -92,18 +92,14 @@ class Schedule:
     def describe(self, limit: int | None = None, *, edge_base: int = 0) -> str:
         """One line per round, e.g. ``round 2: robot at b moves along edge 1 to c``;
         edges numbered from ``edge_base`` as in :meth:`Motion.describe`."""
-        g = self.motion.graph
+        m = self.motion
         lines = []
-        for i, rnd in enumerate(self.rounds):
+        for i, (rnd, places) in enumerate(zip(self.rounds, self._positions)):
             if limit is not None and i >= limit:
                 lines.append(f"... ({counted(len(self.rounds) - limit, 'more round')})")
                 break
-            moves = []
-            for r, a, b, k in rnd:
-                who = f"robot {r + 1} at {g.name(a)}" if self.motion.ordered else f"robot at {g.name(a)}"
-                moves.append(f"{who} runs around loop edge {k + edge_base}" if a == b
-                             else f"{who} moves along edge {k + edge_base} to {g.name(b)}")
-            lines.append(f"round {i + 1}: " + "; ".join(moves))
+            lines.append(f"round {i + 1}: " + "; ".join(
+                m.step_text(step, m.word[j] < 0, edge_base) for step, j in zip(rnd, places)))
         return "\n".join(lines) if lines else f"the robots stay at {configuration(self.motion.start)}"
 
     def display(self) -> str:

@@ -118,6 +118,13 @@ def test_ordered_schedule_keeps_robot_numbers_and_loops():
     assert S.makespan == 1
     assert S.describe() == ("round 1: robot at a runs around loop edge 0; "
                             "robot at c moves along edge 2 to b")
+    # run the other way round, it says so (a motion and its inverse read alike before)
+    back = Motion(L, ["a", "c"], [-1, 3])
+    assert schedule(back).describe() == ("round 1: robot at a runs around loop edge 0 backwards; "
+                                         "robot at c moves along edge 2 to b")
+    assert back.describe().splitlines()[0] == "robot at a runs around loop edge 0 backwards"
+    assert are_homotopic(schedule(back).to_motion(), back)
+    assert not are_homotopic(schedule(back).to_motion(), m)
 
 
 def Graph_with_loop():
