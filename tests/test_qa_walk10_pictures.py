@@ -327,3 +327,16 @@ def test_lists_of_three_or_more_end_in_and():
     still = Motion(P, ["1", "3", "5", "6"], [1, -1])
     assert narrate(still) == ("the robot at 1 steps aside and returns; the others stay at 3, 5 and 6; "
                               "the loop is null-homotopic")
+
+
+def test_tikz_string_in_the_language():
+    import io
+    from braidlang.errors import BraidlangError
+    from braidlang.session import Session
+    s = Session(out=io.StringIO())
+    t = s.run('TikZString(Graph(["a_1", "v", "b"], [["a_1", "v"], ["v", "b"], ["v", "v"]]), ["a_1"]);')
+    assert t.startswith("\\begin{tikzpicture}") and t.rstrip().endswith("\\end{tikzpicture}")
+    assert t.count("\\draw[edge]") == 3 and t.count("\\filldraw[robot") == 1
+    assert "{a\\_1}" in t and t.count("{") == t.count("}")
+    with pytest.raises(BraidlangError, match="no vertex 'zz'"):
+        s.run('TikZString(Triod(), ["zz"]);')

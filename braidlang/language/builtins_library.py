@@ -1259,6 +1259,18 @@ def _latexstring_alias(interp, B):
     return want_presentation(B).latex()
 
 
+@builtin("TikZString")
+def _tikzstring(interp, G, config=None):
+    """TikZString(G) or TikZString(G, config)
+
+    The graph as a TikZ picture for a paper (\\usepackage{tikz}), laid out as
+    Draw draws it, with robots at config; names are escaped for LaTeX.
+    PrintTo("g.tex", TikZString(G)) writes it to a file."""
+    from ..latex import tikz
+    cfg = None if config is None else vnames(config, "the configuration")
+    return tikz(want_graph(G), cfg)
+
+
 _EXPORTABLE = ("Graph", "Motion", "Presentation")
 
 
