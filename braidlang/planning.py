@@ -453,16 +453,20 @@ def ordered_lower_bound(G: Graph, start: Iterable, goal: Iterable) -> int:
     >>> ordered_lower_bound(path_graph(3), ["1", "2"], ["3", "4"])
     4
     """
+    return sum(_own_distances(G, start, goal))
+
+
+def _own_distances(G: Graph, start: Iterable, goal: Iterable) -> list[int]:
+    """d(start[i], goal[i]) for each robot i (ordered robots)."""
     net, S, T = _check_problem(G, start, goal)
-    total = 0
-    for s, t in zip(S, T):
-        if s != t:
-            d = _bfs(net.A, s)[0][t]
-            if not np.isfinite(d):
-                raise PlanningError(f"robot {S.index(s) + 1} cannot reach {G.name(t)!r}: "
-                                    "it lies in another component")
-            total += int(d)
-    return total
+    out = []
+    for i, (s, t) in enumerate(zip(S, T)):
+        d = _bfs(net.A, s)[0][t] if s != t else 0
+        if not np.isfinite(d):
+            raise PlanningError(f"robot {i + 1} cannot reach {G.name(t)!r}: "
+                                "it lies in another component")
+        out.append(int(d))
+    return out
 
 
 def makespan_lower_bound(G: Graph, start: Iterable, goal: Iterable, ordered: bool = False) -> int:
@@ -480,17 +484,9 @@ def makespan_lower_bound(G: Graph, start: Iterable, goal: Iterable, ordered: boo
     >>> makespan_lower_bound(path_graph(3), ["1", "2"], ["2", "3"], ordered=True)
     1
     """
-    net, S, T = _check_problem(G, start, goal)
     if ordered:
-        worst = 0
-        for i, (s, t) in enumerate(zip(S, T)):
-            if s != t:
-                d = _bfs(net.A, s)[0][t]
-                if not np.isfinite(d):
-                    raise PlanningError(f"robot {i + 1} cannot reach {G.name(t)!r}: "
-                                        "it lies in another component")
-                worst = max(worst, int(d))
-        return worst
+        return max(_own_distances(G, start, goal), default=0)
+    net, S, T = _check_problem(G, start, goal)
     worst = 0
     for c in sorted(set(int(net.labels[s]) for s in S)):
         Sc = [s for s in S if net.labels[s] == c]
