@@ -100,6 +100,62 @@ def all_commutators(presentation) -> bool:
     return all(is_commutator(r) for r in presentation.relators)
 
 
+def commutator_tietze(presentation, rounds: int = 8):
+    """The same group with each non-commutator relator r replaced, where one
+    exists, by the shortest commutator among ``r' s'`` (r', s' cyclic
+    permutations of r and of another relator or its inverse), else by the
+    shortest such product if it is shorter than r, for up to ``rounds`` rounds:
+    Tietze moves (r' s' is a consequence of the relators and gives r back), so
+    generators, motions and rewriter stay.  The engine's relator ``t X t^-1 Y^-1`` of
+    ``pro:CreateCyclesUnordered`` is a commutator only when the words X and Y
+    for the two homotopic loops agree; they may differ by an earlier relator,
+    which this move removes, as the proof of ``pro:2pointGroupsUnordered``
+    does.  Returns None unless every relator ends up a commutator.
+
+    >>> from braidlang.presentation import Presentation
+    >>> # t conjugates a to a*[a, b], which is a in the group: not a commutator word
+    >>> P = Presentation(["a", "b", "t"], ["a*b*a^-1*b^-1", "t*a*t^-1*b*a*b^-1*a^-2"])
+    >>> all_commutators(P), [str(r) for r in commutator_tietze(P).relators]
+    (False, ['a*b*a^-1*b^-1', 'a^-1*t*a*t^-1'])
+    """
+    from .presentation import Presentation
+
+    rels = [list(cyclic_reduce(free_reduce(_letters(r)))) for r in presentation.relators]
+    changed = True
+    while changed and rounds > 0 and not all(is_commutator(r) for r in rels):
+        rounds -= 1
+        changed = False
+        for i, r in enumerate(rels):
+            if is_commutator(r):
+                continue
+            best, shorter = None, r
+            for j, s in enumerate(rels):
+                if j == i or not s:
+                    continue
+                for s2 in (s, [-x for x in reversed(s)]):
+                    for a in range(len(r)):
+                        for b in range(len(s2)):
+                            w = list(cyclic_reduce(free_reduce(r[a:] + r[:a] + s2[b:] + s2[:b])))
+                            if len(w) < len(shorter):
+                                shorter = w
+                            if (best is None or len(w) < len(best)) and is_commutator(w):
+                                best = w
+            # no commutator yet: keep the shortest product, the next round goes on from it
+            if best is not None or shorter is not r:
+                rels[i] = best if best is not None else shorter
+                changed = True
+    if not all(is_commutator(r) for r in rels):
+        return None
+    P = presentation
+    Q = Presentation(P.generators, [r for r in rels if r], graph=P.graph, robots=P.robots,
+                     ordered=P.ordered, base=P.base, rewriter=P.rewriter,
+                     trace=list(P.trace) + ["relators made commutators by Tietze moves "
+                                            "(each multiplied by a conjugate of another)"],
+                     method=P.method, notes=P.notes)
+    Q._substitution = getattr(P, "_substitution", None)
+    return Q
+
+
 # -------------------------------------------------------------- search
 def _bfs_tree_order(G: Graph, root: int, rng: random.Random | None) -> list[int]:
     seen = {root}

@@ -384,12 +384,15 @@ def is_buildable(G: Graph) -> bool:
     """Whether G can be constructed as in ``lem:ChooseEdge``.  Not invariant
     under subdivision: ``K_4`` is buildable, ``K_4`` with every edge halved is
     not (each edge h of a subdivided triangle leaves the opposite triangle in
-    ``G - Nbhd(h)``); compare :func:`smoothed`.
+    ``G - Nbhd(h)``); compare :func:`smoothed`.  A disconnected graph is not
+    (the construction starts from a spanning tree).
 
     >>> from braidlang.families import complete_graph
     >>> is_buildable(complete_graph(4)), is_buildable(complete_graph(4).subdivide(2))
     (True, False)
     """
+    if not G.is_connected():
+        return False
     return G.num_edges == 0 or edge_order(G) is not None
 
 
@@ -477,38 +480,55 @@ class TwoPointCheck:
     relators_simplified: int = 0
     generators_simplified: int = 0
     commutators_simplified: bool = False
-    swaps: int = 0                  # generators described as triod swaps
-    cycle_runs: int = 0             # generators described as one robot running a cycle
+    # the raw relators made commutators by Tietze moves (commutator_tietze), when
+    # the raw ones are not: the engine's words for two homotopic loops may differ
+    commutators_tietze: bool = False
+    # every relator of commutator_presentation is [X, Y] with X and Y moving the
+    # robots along vertex-disjoint cycles (their images in H_1(G)); None: no such presentation
+    disjoint_cycles: bool | None = None
+    commutator_presentation: object = None   # raw, Tietze-made or simplified: the first all-commutator one
+    swaps: int = 0                  # generators whose loop has image 0 in H_1(G) (triod swaps)
+    cycle_runs: int = 0             # generators whose loop has image +-1 along one cycle of G
     other: int = 0
     presentation: object = None
     notes: list[str] = field(default_factory=list)
 
     @property
     def commutator_relators(self) -> bool:
-        return self.commutators_raw or self.commutators_simplified
+        return self.commutators_raw or self.commutators_tietze or self.commutators_simplified
 
     def __str__(self) -> str:
+        notes = "".join(f"; {x}" for x in self.notes)
         if not self.built:
-            return "not constructible as in lem:ChooseEdge"
+            return "not constructible as in lem:ChooseEdge" + notes
         return (f"B_2: {self.generators} generators ({self.swaps} triod swaps, {self.cycle_runs} "
                 f"cycle runs, {self.other} other), formula of pro:2pointGroupsUnordered "
                 f"{self.predicted}, induction count {self.induction}, rank H_1 {self.rank_h1}; "
-                f"{self.relators_raw} relators, all commutators: {self.commutators_raw}; simplified "
+                f"{self.relators_raw} relators, all commutators: {self.commutators_raw}"
+                f"{' (after Tietze moves: True)' if self.commutators_tietze else ''}; simplified "
                 f"{self.generators_simplified} generators, {self.relators_simplified} relators, all "
-                f"commutators: {self.commutators_simplified}")
+                f"commutators: {self.commutators_simplified}; commutators of motions along disjoint "
+                f"cycles: {self.disjoint_cycles}{notes}")
 
 
 def two_point_check(G: Graph) -> TwoPointCheck:
     """Rebuild G as in ``lem:ChooseEdge`` (unless it already has construction
     steps) and compare the engine's ``B_2`` with ``pro:2pointGroupsUnordered``.
+    A graph with loops or multiple edges is checked on its subdivision without
+    them, where ``B_2`` is computed (rebuilt as in ``lem:ChooseEdge`` there; see
+    ``notes``).  Raw relators that are not commutator words get one more try,
+    :func:`braidlang.conjecture.commutator_tietze`; ``disjoint_cycles`` checks
+    the corollary's "commutators of motions along disjoint cycles" on the
+    generators' loops.  Generators are classed as swaps or cycle runs by their
+    loops' images in H_1(G).
 
     >>> from braidlang.graph import Graph
     >>> G = Graph.segment("a", "v", "b").add_hanging_edge("v", "c").close_cycle("a", "b")
     >>> c = two_point_check(G)
-    >>> c.generators, c.predicted, c.swaps, c.cycle_runs, c.commutator_relators
-    (2, 2, 1, 1, True)
+    >>> c.generators, c.predicted, c.swaps, c.cycle_runs, c.commutator_relators, c.disjoint_cycles
+    (2, 2, 1, 1, True, True)
     """
-    from .conjecture import all_commutators
+    from .conjecture import all_commutators, commutator_tietze
     from .groups import braid_group
 
     own = _built_from_steps(G) if G.steps and G.steps[0].kind != "from_edges" else None
@@ -519,20 +539,121 @@ def two_point_check(G: Graph) -> TwoPointCheck:
         if built is None:
             return TwoPointCheck(False)
         H = built.graph
+    notes: list[str] = []
+    if not H.is_sufficiently_subdivided(2):
+        # B_2 = pi_1 UD of a subdivision without loops and multiple edges (the
+        # proof's "we may assume"); the engine computes there, so the proposition's
+        # induction must run there too, along an order of lem:ChooseEdge of it
+        sub = build_as_in_choose_edge(H.smallest_subdivision(2))
+        if sub is None:
+            return TwoPointCheck(False, notes=[
+                "G is, but its subdivision without loops and multiple edges (where B_2 is "
+                "computed) is not"])
+        notes.append(f"checked on the subdivision without loops and multiple edges "
+                     f"({sub.graph.num_vertices} vertices), where B_2 is computed")
+        H = sub.graph
     P = braid_group(H, 2, discrete=False)
     S = P.simplified()
-    descs = [g.description for g in P.generators]
-    swaps = sum(1 for d in descs if "swap" in d)
-    runs = sum(1 for d in descs if "runs around the cycle" in d)
+    T = None if all_commutators(P) else commutator_tietze(P)
+    kinds = [_generator_kind(P, i) for i in range(P.num_generators)]
+    swaps, runs = kinds.count("swap"), kinds.count("cycle run")
     inv = S.abelian_invariants()
     hb = _built_from_steps(H)
+    C = next((Q for Q in (P, T, S) if Q is not None and all_commutators(Q)), None)
+    disjoint = None
+    if C is not None and all(C.motion(i) is not None for i in range(C.num_generators)):
+        disjoint = all(_disjoint_cycles_commutator(C, r) for r in C.relators)
     return TwoPointCheck(
         built=True, generators=P.num_generators, predicted=predicted_generators(H),
         induction=induction_generators(hb, H), rank_h1=sum(1 for x in inv if x == 0),
         relators_raw=P.num_relators, commutators_raw=all_commutators(P),
         relators_simplified=S.num_relators, generators_simplified=S.num_generators,
-        commutators_simplified=all_commutators(S), swaps=swaps, cycle_runs=runs,
-        other=len(descs) - swaps - runs, presentation=S)
+        commutators_simplified=all_commutators(S), commutators_tietze=T is not None,
+        disjoint_cycles=disjoint, commutator_presentation=C, swaps=swaps, cycle_runs=runs,
+        other=len(kinds) - swaps - runs, presentation=S, notes=notes)
+
+
+def _net_chain(P, i: int) -> dict[int, int]:
+    """The image in H_1(G) of generator i's loop: the net number of times the
+    robots (together) run along each edge."""
+    c: dict[int, int] = {}
+    for x in P.motion(i).word:
+        c[abs(x) - 1] = c.get(abs(x) - 1, 0) + (1 if x > 0 else -1)
+    return {k: m for k, m in c.items() if m}
+
+
+def _generator_kind(P, i: int) -> str:
+    """What generator i's loop does, read off the loop (not its description):
+    ``"swap"`` (image 0 in H_1(G): the robots' net motion runs along no cycle,
+    as for the proposition's triod swaps), ``"cycle run"`` (image +-1 along one
+    cycle of G) or ``"other"``."""
+    m = P.motion(i)
+    if m is None:
+        return "other"
+    c = _net_chain(P, i)
+    if not c:  # local exchanges at vertices (a loop of B_2 of a tree, in the end)
+        return "swap"
+    if any(abs(x) != 1 for x in c.values()):
+        return "other"
+    ends = P.graph.ends
+    deg: dict[int, int] = {}
+    for k in c:
+        for v in ends[k]:
+            deg[v] = deg.get(v, 0) + 1
+    if any(d != 2 for d in deg.values()):
+        return "other"
+    # 2-regular: one cycle iff connected
+    start = ends[next(iter(c))][0]
+    seen, todo = {start}, [start]
+    while todo:
+        x = todo.pop()
+        for k in c:
+            a, b = ends[k]
+            for y in ((b,) if a == x else ()) + ((a,) if b == x else ()):
+                if y not in seen:
+                    seen.add(y)
+                    todo.append(y)
+    return "cycle run" if seen == set(deg) else "other"
+
+
+def _disjoint_cycles_commutator(P, relator) -> bool:
+    """Whether ``relator`` (a word of P) is, up to cyclic permutation, a
+    commutator [X, Y] (a Wicks form ``A B C A^-1 B^-1 C^-1`` read as
+    [AB, CA^-1], or [A, B], [B, C], [A, C] when the third part is empty) whose
+    loops X and Y move the robots along vertex-disjoint nonzero cycles: the net
+    edge counts of both robots' paths, their images in H_1(G)."""
+    from .words import cyclic_reduce, free_reduce
+
+    g = P.graph
+    chains = [_net_chain(P, i) for i in range(P.num_generators)]
+
+    def support(word) -> set[int]:
+        c: dict[int, int] = {}
+        for x in word:
+            for k, m in chains[abs(x) - 1].items():
+                c[k] = c.get(k, 0) + (m if x > 0 else -m)
+        return {v for k, m in c.items() if m for v in g.ends[k]}
+
+    def inv(X):
+        return [-x for x in reversed(X)]
+
+    w = list(cyclic_reduce(free_reduce(list(relator.letters))))
+    L, half = len(w), len(w) // 2
+    for r in range(L):
+        v = w[r:] + w[:r]
+        first, second = v[:half], v[half:]
+        for a in range(half + 1):
+            for b in range(half - a + 1):
+                A, B, C = first[:a], first[a:a + b], first[a + b:]
+                if second != inv(A) + inv(B) + inv(C):
+                    continue
+                pairs = [(A + B, C + inv(A))]
+                pairs += [p for p, empty in (((A, B), C), ((B, C), A), ((A, C), B)) if not empty]
+                for X, Y in pairs:
+                    sx, sy = support(X), support(Y)
+                    if sx and sy and not sx & sy:
+                        return True
+    return False
 
 
 def _built_from_steps(H: Graph) -> BuiltGraph | None:
