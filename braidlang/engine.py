@@ -598,6 +598,37 @@ _NF_WALK = 64
 _UNDESCRIBED = "stable letter of an edge space's cylinder (generators-only subproblem)"
 
 
+def _loop_facts(graph: Graph, base: Config, word: Sequence[int],
+                edge: int = -1) -> tuple[set[int], set[int], set[int], dict[int, int]]:
+    """For a loop ``word`` at ``base``: the robots that move (numbered by their
+    place in ``base``), those that end at another robot's start, the edges
+    used, and each robot's net number of crossings of ``edge`` (nonzero ones).
+
+    >>> from braidlang.families import star      # vertices 1, v, 2, 3; edges 0: 1-v, 1: v-2, 2: v-3
+    >>> _loop_facts(star(3), (0, 2), [1, 3, -2, -1, -3, 2], 0)   # the robots at 1 and 2 swap
+    ({0, 1}, {0, 1}, {0, 1, 2}, {0: 1, 1: -1})
+    """
+    ends = graph.ends
+    pos = list(base)
+    where = {w: i for i, w in enumerate(pos)}
+    moved: set[int] = set()
+    net: dict[int, int] = {}
+    e1 = edge + 1
+    for x in word:  # a hot loop: one pass per stable letter of the engine
+        if x > 0:
+            a, b = ends[x - 1]
+        else:
+            b, a = ends[-x - 1]
+        r = where.pop(a)
+        where[b] = r
+        pos[r] = b
+        moved.add(r)
+        if x == e1 or x == -e1:
+            net[r] = net.get(r, 0) + (1 if x > 0 else -1)
+    used = {abs(x) - 1 for x in word}
+    return moved, {i for i, w in enumerate(pos) if w != base[i]}, used, {r: c for r, c in net.items() if c}
+
+
 class SplitSub(Sub):
     """``UD(H, k)`` for connected H with edges and k >= 2, by its last edge e."""
 
@@ -764,7 +795,7 @@ class SplitSub(Sub):
             self.gens.append(reduce_word(Xu.T + mid + inverse_word(Xv.T)))
             # a generators-only sub is an edge space of the new edge only: its
             # generators enter cylinder relators, never a presentation
-            self.descs.append(_UNDESCRIBED if gens_only else self._stable_description(Y, ycomps))
+            self.descs.append(_UNDESCRIBED if gens_only else self._stable_description(Y, ycomps, self.gens[-1]))
             self.gstruct.append((Xu, Xv, mid))
         if engine.normalize:
             # the RAAG normal form of a loop is a homotopic loop (MATH.md 6) and a
@@ -1032,17 +1063,41 @@ class SplitSub(Sub):
                 return f"{name}, with a hanging segment of {len(ce) + 1} edges"
         return "graph-of-spaces step (bridge)"
 
-    def _stable_description(self, Y: _Space, ycomps) -> str:
+    def _stable_description(self, Y: _Space, ycomps, word: Word) -> str:
+        """The engine's reason for the stable letter of edge space Y, whose loop
+        at this subproblem's base is ``word``; every claim in it is checked
+        against that loop (who moves, who ends where, which edges it uses)."""
         g = self.engine.graph
         names = g.vertices
         e, u, v = self.e, self.u, self.v
         where = ", ".join(names[w] for w in Y.base)
         kind = self.kindname
+        if len(word) > 8 and kind == "pro:AddHangingEdgeUnordered" and self.k == 2:
+            # the edges named are those of the loop the user gets: braid_group
+            # takes this RAAG normal form (homotopic; it can drop an edge used
+            # there and back).  Who ends where and each robot's net crossings
+            # of e do not change under it, so the cycles' texts need no normal
+            # form (taking it for them too made B_6(wheel(10)) ~25% slower)
+            from .homotopy import Pile
+            word = Pile(g).extend(word).normal_form()
+        moved, permuted, used, net = _loop_facts(g, self.base, word, e)
         if kind == "pro:CreateCyclesUnordered":
             if self.k == 1 or not Y.base:
                 return f"one robot runs around the cycle closed by edge {e}"
-            return (f"one robot runs around the cycle closed by edge {e} while the others wait at "
-                    f"{where}")
+            if len(moved) == 1:  # the others wait at the base throughout
+                return (f"one robot runs around the cycle closed by edge {e} while the others wait at "
+                        f"{', '.join(names[w] for w in self.base if w != self.base[next(iter(moved))])}")
+            if not permuted and len(net) == 1:
+                # everyone returns and one robot's walk closes the cycle through
+                # e; the others step aside for it (the part after ';' is what
+                # narration.provenance drops)
+                return (f"one robot runs around the cycle closed by edge {e}; the others wait at "
+                        f"{where} while it crosses")
+            # the robots go round together (exchanging places): no robot runs
+            # round alone, so say only what the engine did (the loop crosses e
+            # once: its exponent sum on e is 1)
+            return (f"stable letter of the cycle closed by edge {e} ({names[u]} - {names[v]}): one robot "
+                    f"crosses it while the others wait at {where}")
         if kind == "pro:AddHangingEdgeUnordered" and self.k == 2:
             centre = u if g.degree(u) > 1 and any(
                 f in self.eset for f in g.incident[u] if f != e) and (
@@ -1051,8 +1106,16 @@ class SplitSub(Sub):
             branch = lambda Z: sorted(f for f in g.incident[centre] if f in self.eset and f != e  # noqa: E731
                                       and g.other_end(f, centre) in
                                       {w for s in Z.factors for w in s.vset})
-            used = [e] + (branch(tree_y[0])[:1] if tree_y else []) + branch(Y)[:1]
-            return f"two robots swap at {names[centre]} using edges {', '.join(map(str, used))}"
+            named = [e] + (branch(tree_y[0])[:1] if tree_y else []) + branch(Y)[:1]
+            # the edges the loop uses: the triod's first (the paper's order), then
+            # those the tree paths add to bring the robots there and back
+            edges = [f for f in named if f in used] + sorted(used - set(named))
+            listed = ", ".join(map(str, edges))
+            if len(permuted) == 2:
+                return f"two robots swap at {names[centre]} using edges {listed}"
+            # the tree paths of UD(H - e, 2) can undo the exchange: no swap then
+            return (f"stable letter of hanging edge {e} at {names[centre]} for the branches of edges "
+                    f"{' and '.join(map(str, named[1:]))}, using edges {listed}")
         return (f"stable letter of the cylinder over UD({self._yname(Y)}, {self.k - 1}) x edge {e} "
                 f"({names[u]} - {names[v]}); robots wait at {where} ({kind})")
 

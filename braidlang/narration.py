@@ -559,6 +559,29 @@ def narrate_generator(gen, *, edge_base: int = 0, limit: int = LIMIT) -> str:
     return narrate(gen.motion, f"made as: {made}" if made else None, edge_base=edge_base, limit=limit)
 
 
+_USING = re.compile(r"\busing edges (\d+(?:, \d+)*)")
+
+
+def whole_loop(origin: str, motion: Motion | None) -> str:
+    """``origin`` (an engine description) with the edges ``motion`` uses
+    added when they are not the ones it names: the engine names those of the
+    loop where it was made, and conjugated to the base (or carried from a
+    smaller subdivision, where one edge stands for a chain) the loop uses more.
+
+    >>> from braidlang.families import star   # edges 0: 1-v, 1: v-2, 2: v-3, 3: v-4
+    >>> m = Motion(star(4), ["1", "2", "v"], [4, 1, 3, -2, -1, -3, 2, -4])  # v to 4, 1 and 2 swap, back
+    >>> whole_loop("two robots swap at v using edges 2, 1, 0; the other robots wait at 4", m)
+    'two robots swap at v using edges 2, 1, 0; the other robots wait at 4; the whole loop uses edges 0, 1, 2, 3'
+    """
+    used = _USING.search(origin)
+    if used is None or motion is None:
+        return origin
+    whole = sorted({abs(x) - 1 for x in motion.word})
+    if {int(x) for x in used.group(1).split(", ")} == set(whole):
+        return origin
+    return f"{origin}; the whole loop uses edges {', '.join(map(str, whole))}"
+
+
 _WAIT = re.compile(r"(;\s*|,?\s+while\s+)(the other robots|the others|robots)\b"
                    r"[^;()]*?\bwait\b( at [^;()]*)?")
 
@@ -598,7 +621,8 @@ class NarratedGenerator(Generator):
     @property  # type: ignore[override]
     def description(self) -> str:
         if self._text is None:
-            self._text = narrate_generator(Generator(self.name, self.motion, self.origin))
+            self._text = narrate_generator(Generator(self.name, self.motion,
+                                                     whole_loop(self.origin, self.motion)))
         return self._text
 
     @description.setter

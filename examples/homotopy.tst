@@ -65,7 +65,7 @@ brd> Print("\n3. B_2(G) = ", SimplifiedFpGroup(B), ", base ", BaseConfiguration(
 
 3. B_2(G) = <fp group with 2 generators and 0 relators>, base [ "r1", "r2" ]
 brd> for g in GeneratorsOfGroup(B) do Print("   ", g, ": ", Description(g), "\n"); od;
-   g1: the robots at r1 and r2 exchange places, together going once around the cycle r1 - r2 - r3 - r4 - r1 (edges 1, 2, 3, 4) [made as: one robot runs around the cycle closed by edge 4]
+   g1: the robots at r1 and r2 exchange places, together going once around the cycle r1 - r2 - r3 - r4 - r1 (edges 1, 2, 3, 4) [made as: stable letter of the cycle closed by edge 4 (r4 - r1): one robot crosses it]
    g2: the robot at r2 runs once around the cycle r2 - r3 - r4 - r1 - r2 (edges 2, 3, 4, 1); the robot at r1 steps aside and returns [made as: one robot runs around the cycle closed by edge 2]
 brd> base := BaseConfiguration(B);
 [ "r1", "r2" ]

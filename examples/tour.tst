@@ -100,8 +100,8 @@ brd> for r in RelatorsOfFpGroup(BL) do Print("  relator ", r, "\n"); od;
   relator g1^-1*g4*g1*g4^-1
 brd> for x in GeneratorsOfGroup(BL) do Print("  ", x, ": ", Description(x), "\n"); od;
   g1: the robot at a runs once around the cycle a - c - b - a (edges 6, 2, 1); the robot at b steps aside and returns [made as: one robot runs around the cycle closed by edge 6]
-  g2: the robots at a and b exchange places, together going once around the cycle a - c - b - a (edges 6, 2, 1) [made as: one robot runs around the cycle closed by edge 6]
-  g3: the robots at a and b exchange places, together going once around the cycle d - f - e - d (edges 7, 5, 4) [made as: one robot runs around the cycle closed by edge 7]
+  g2: the robots at a and b exchange places, together going once around the cycle a - c - b - a (edges 6, 2, 1) [made as: stable letter of the cycle closed by edge 6 (a - c): one robot crosses it]
+  g3: the robots at a and b exchange places, together going once around the cycle d - f - e - d (edges 7, 5, 4) [made as: stable letter of the cycle closed by edge 7 (d - f): one robot crosses it]
   g4: the robot at b goes to d, runs once around the cycle d - f - e - d (edges 7, 5, 4) and comes back; the other robot stays at a [made as: one robot runs around the cycle closed by edge 7]
 brd> Print("\n5. Planning a motion and checking homotopy.\n");
 
