@@ -103,7 +103,7 @@ def main() -> None:
             raw += c.commutators_raw
         print(f"two_point_check on {total} buildable graphs ({time.perf_counter() - t2:.1f} s): "
               f"pro:2pointGroupsUnordered's count fits {fit}, raw engine relators already all "
-              f"commutators {raw} (the rest after .simplified())")
+              f"commutators {raw} (the rest only after Tietze moves or .simplified())")
 
 
 if __name__ == "__main__":

@@ -106,11 +106,14 @@ def commutator_tietze(presentation, rounds: int = 8):
     permutations of r and of another relator or its inverse), else by the
     shortest such product if it is shorter than r, for up to ``rounds`` rounds:
     Tietze moves (r' s' is a consequence of the relators and gives r back), so
-    generators, motions and rewriter stay.  The engine's relator ``t X t^-1 Y^-1`` of
-    ``pro:CreateCyclesUnordered`` is a commutator only when the words X and Y
-    for the two homotopic loops agree; they may differ by an earlier relator,
-    which this move removes, as the proof of ``pro:2pointGroupsUnordered``
-    does.  Returns None unless every relator ends up a commutator.
+    generators, motions and rewriter stay.  A relator ``t X t^-1 Y^-1`` of a
+    cylinder is a commutator only when the words X and Y agree; where they
+    differ by a consequence of the other relators, this move removes the
+    difference.  (For two robots the engine takes the stable letter of the
+    proof of ``pro:2pointGroupsUnordered`` when its words differ, so its raw
+    relators on graphs built as in ``lem:ChooseEdge`` are commutators already;
+    this is for other presentations.)  Returns None unless every relator ends
+    up a commutator.
 
     >>> from braidlang.presentation import Presentation
     >>> # t conjugates a to a*[a, b], which is a in the group: not a commutator word

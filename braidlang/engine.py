@@ -37,6 +37,16 @@ paths, explicit).  The paper's propositions are the special cases
 (``pro:AddHangingEdgeUnordered``, ``pro:StretchHangingEdgeUnordered``,
 ``pro:CreateCyclesUnordered``); the others are the general graph-of-spaces step.
 
+Two robots, H - e connected: where those words differ (W(g+u) != W(g+v)) and
+some path rho from u to v in H - e avoids every vertex the loops of Y_b
+touch, the stable letter becomes the proof's of ``pro:2pointGroupsUnordered``,
+``t'_b = P(c_b+u) e rho^-1 P(c_b+u)^-1`` (the robot at u runs around the cycle
+e + rho while the other waits), and the crossing word at c_b becomes
+``t'_b W(P(c_b+u) rho P(c_b+v)^-1)``.  rho commutes with those loops in the
+RAAG (MATH.md 6), so g+u and rho (g+v) rho^-1 are homotopic and each relator
+is the commutator ``[W(g+u), t'_b]``: on graphs built as in ``lem:ChooseEdge``
+(all 758 buildable simple atlas graphs of <= 7 vertices) every relator is one.
+
 One robot (k = 1) is the graph itself: pi_1 is free on the edges outside a BFS
 spanning tree (computed directly: the recursion would only rebuild that tree).
 
@@ -561,7 +571,8 @@ class _Space:
     """A vertex or edge space: a product of connected subproblems on the
     components it distributes robots over."""
 
-    __slots__ = ("dist", "factors", "fcomp", "foff", "base", "T", "goff", "ngens", "index", "tpar")
+    __slots__ = ("dist", "factors", "fcomp", "foff", "base", "T", "goff", "ngens", "index", "tpar",
+                 "tword")
 
     def __init__(self, dist, factors, fcomp):
         self.dist = dist
@@ -578,6 +589,7 @@ class _Space:
         self.tpar = None  # (the parent space, mid): T = parent.T + mid (see SplitSub._walk_T)
         self.goff = 0
         self.index = -1
+        self.tword: Word = ()  # an edge space's crossing word at its base (SplitSub.__init__)
 
     @classmethod
     def over(cls, dist, make) -> "_Space":
@@ -792,6 +804,7 @@ class SplitSub(Sub):
             cu, cv = _insert(Y.base, u), _insert(Y.base, v)
             mid = self._xpath(Xu, cu) + (e + 1,) + inverse_word(self._xpath(Xv, cv))
             Y.goff = len(self.gens)
+            Y.tword = (Y.goff + 1,)
             self.gens.append(reduce_word(Xu.T + mid + inverse_word(Xv.T)))
             # a generators-only sub is an edge space of the new edge only: its
             # generators enter cylinder relators, never a presentation
@@ -824,10 +837,13 @@ class SplitSub(Sub):
                         for b in range(len(X.factors[j].gens)):
                             rels.append(commutator(oi + a, oj + b))
         self.info["cylinder_relators"] = 0
+        # pro:2pointGroupsUnordered: two robots, H - e connected (one vertex space)
+        two = k == 2 and len(self.vs) == 1
         for Y in ys:
-            t = (Y.goff + 1,) if Y.goff >= 0 else ()
+            t = Y.tword
             tinv = inverse_word(t)
             cu, cv = _insert(Y.base, u), _insert(Y.base, v)
+            walked: list[tuple[Word, Word]] = []
             for s in Y.factors:
                 short = engine.short_gens(s) if engine.short else None
                 # a generators-only edge space (the new edge of an extended
@@ -847,14 +863,90 @@ class SplitSub(Sub):
                     else:
                         wu, _ = self.walk(cu, short[j])
                         wv, _ = self.walk(cv, short[j])
-                    r = join(wu, t, inverse_word(wv), tinv)
-                    if r:
-                        rels.append(r)
-                        self.info["cylinder_relators"] += 1
+                    walked.append((wu, wv))
+            if two and any(wu != wv for wu, wv in walked):
+                rho = self._around(Y)
+                if rho is not None:
+                    self._proof_stable_letter(Y, rho)
+                    t = (Y.goff + 1,)
+                    # g at c + u and g at c + v are homotopic loops (_around),
+                    # so wv = wu in UD(H - e, 2): a Tietze move
+                    walked = [(wu, wu) for wu, _ in walked]
+                    tinv = inverse_word(t)
+            for wu, wv in walked:
+                r = join(wu, t, inverse_word(wv), tinv)
+                if r:
+                    rels.append(r)
+                    self.info["cylinder_relators"] += 1
         self.info.update(vertex_spaces=len(self.vs), edge_spaces=len(ys),
                          stable_letters=sum(1 for Y in ys if Y.goff >= 0))
 
     # ------------------------------------------------------------ helpers
+    def _proof_stable_letter(self, Y: _Space, rho: Word) -> None:
+        """Make Y's stable letter the proof's (pro:2pointGroupsUnordered, with
+        tau = P(c+u) rho): the robot at u crosses e and comes back along rho
+        while the other waits at c = Y's base, ``t' = P(c+u) e rho^-1
+        P(c+u)^-1``.  The old letter is t = P(c+u) e P(c+v)^-1 = t' l with l =
+        P(c+u) rho P(c+v)^-1 a loop of the vertex space, so a crossing of e at
+        c is now the word t' W(l) (Y.tword)."""
+        X = self.vs[0]
+        e, i = self.e, Y.goff
+        pu = self._xpath(X, _insert(Y.base, self.u))
+        back = pu + rho + inverse_word(self._xpath(X, _insert(Y.base, self.v)))
+        mid = pu + (e + 1,) + inverse_word(rho) + inverse_word(pu)
+        w = reduce_word(mid)
+        if self.engine.normalize and len(w) > 8:
+            from .homotopy import Pile
+            w = Pile(self.engine.graph).extend(w).normal_form()
+        else:
+            self.gstruct[i] = (X, X, mid)
+        self.gens[i] = w
+        self.descs[i] = self._stable_description(Y, None, w)
+        self.info.setdefault("proof_letters", []).append(i)
+        Y.tword = join((i + 1,), self.walk(self.base, back)[0])
+
+    def _around(self, Y: _Space) -> Word | None:
+        """For two robots: the edge word of a path rho from u to v in H - e
+        through no vertex that Y's generators (loops of the one robot in a
+        component of H - Nbhd(e)) touch, or None.  Then every edge of rho has
+        its closure disjoint from every edge of those loops, so in A(G) rho
+        commutes with them: a loop g of Y at c + u and rho g rho^-1 are
+        homotopic (MATH.md 6), and with the stable letter taken as
+        ``P(c+u) e rho^-1 P(c+u)^-1`` the cylinder relators are commutators, as in
+        the proof of pro:2pointGroupsUnordered (the path along C - h)."""
+        g = self.engine.graph
+        ends = g.ends
+        avoid = set(Y.base)
+        for s in Y.factors:
+            for w in s.gens:
+                for x in w:
+                    avoid.update(ends[abs(x) - 1])
+        u, v, e = self.u, self.v, self.e
+        eset = self.eset
+        prev: dict[int, int] = {u: 0}
+        q = deque([u])
+        while q and v not in prev:
+            a = q.popleft()
+            for f in g.incident[a]:
+                if f == e or f not in eset:
+                    continue
+                p, r = ends[f]
+                c = r if p == a else p
+                if c in prev or c in avoid:
+                    continue
+                prev[c] = (f + 1) if p == a else -(f + 1)
+                q.append(c)
+        if v not in prev:
+            return None
+        out = []
+        c = v
+        while c != u:
+            L = prev[c]
+            out.append(L)
+            p, r = ends[abs(L) - 1]
+            c = p if L > 0 else r
+        return tuple(reversed(out))
+
     def _walk_gen(self, s, j: int, x: Config) -> Word:
         """The word of generator j of a subproblem s (a loop at s's base), walked
         here from x (s's base plus robots waiting elsewhere).  A generator
@@ -986,7 +1078,7 @@ class SplitSub(Sub):
     def _cross(self, c: Config) -> Word:
         """Word of the crossing ``c + u -> c + v`` along e (see the module doc)."""
         Y = self.ys_of[self._ydist(c)]
-        t = (Y.goff + 1,) if Y.goff >= 0 else ()
+        t = Y.tword
         if c == Y.base:
             return t
         w1 = self._walk_space_path(Y, c, self.ycomp_of, _insert(Y.base, self.u))

@@ -607,13 +607,24 @@ def _top(E: Engine, n: int, ubase, notes: list[str]):
     return Product(E, [E.sub(vs, es, t) for t, (vs, es) in zip(dist, comps) if t])
 
 
+def _proof_note(proof: int, letters: int) -> str:
+    """Which stable letters of a step are taken as in the proof of
+    pro:2pointGroupsUnordered (SplitSub._proof_stable_letter)."""
+    if not proof:
+        return ""
+    which = "taken" if proof == letters else f"{proof} of them taken"
+    return f" ({which} as in the proof of pro:2pointGroupsUnordered: commutator relators)"
+
+
 def _step_line(e: int, u: str, v: str, T) -> str:
     """The trace line of one engine step: edge e = (u, v) added to a subproblem T."""
+    proof = len(T.info.get("proof_letters", ()))
     return (f"edge {e} ({u} - {v}), {counted(T.k, 'robot')} on "
             f"{counted(len(T.vset), 'vertex', 'vertices')}: {T.kind}; "
             f"{counted(T.info['vertex_spaces'], 'vertex space')}, "
             f"{counted(T.info['edge_spaces'], 'edge space')}; "
-            f"+{counted(T.info['stable_letters'], 'stable letter')}, "
+            f"+{counted(T.info['stable_letters'], 'stable letter')}"
+            f"{_proof_note(proof, T.info['stable_letters'])}, "
             f"+{counted(T.info['cylinder_relators'], 'cylinder relator')}; "
             f"now {counted(len(T.gens), 'generator')}, {counted(len(T.rels), 'relator')}")
 

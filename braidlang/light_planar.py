@@ -481,7 +481,7 @@ class TwoPointCheck:
     generators_simplified: int = 0
     commutators_simplified: bool = False
     # the raw relators made commutators by Tietze moves (commutator_tietze), when
-    # the raw ones are not: the engine's words for two homotopic loops may differ
+    # the raw ones are not (a graph given with steps not as in lem:ChooseEdge)
     commutators_tietze: bool = False
     # every relator of commutator_presentation is [X, Y] with X and Y moving the
     # robots along vertex-disjoint cycles (their images in H_1(G)); None: no such presentation

@@ -303,9 +303,16 @@ def test_trace_names_the_right_proposition_and_its_counts_add_up():
             factor_rels = sum(len(s.rels) for X in T.vs for s in X.factors)
             st, cr = T.info["stable_letters"], T.info["cylinder_relators"]
             assert vertex_gens + st == len(T.gens) and factor_rels + commutators + cr == len(T.rels)
-            said = re.search(r"\+(\d+) stable letters?, \+(\d+) cylinder relators?; now (\d+) "
-                             r"generators?, (\d+) relators?$", line)
-            assert said and tuple(map(int, said.groups())) == (st, cr, len(T.gens), len(T.rels)), line
+            said = re.search(r"\+(\d+) stable letters?(?: \(((?:\d+ of them )?)taken as in the proof of "
+                             r"pro:2pointGroupsUnordered: commutator relators\))?, \+(\d+) cylinder "
+                             r"relators?; now (\d+) generators?, (\d+) relators?$", line)
+            assert said, line
+            assert tuple(map(int, said.group(1, 3, 4, 5))) == (st, cr, len(T.gens), len(T.rels)), line
+            # the proof's stable letters are said, with how many when not all
+            proof = len(T.info.get("proof_letters", ()))
+            note = said.group(2)
+            assert (note is not None) == (proof > 0), line
+            assert note in (None, "" if proof == st else f"{proof} of them "), line
             steps += 1
         if len(subs) == 1 and chain and chain[-1] is subs[0]:
             # the last line's totals are the raw presentation's (before simplified())

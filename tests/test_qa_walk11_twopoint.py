@@ -144,9 +144,9 @@ def test_multigraph_orders_satisfy_choose_edge_step_by_step(ends):
 
 
 # ------------------------------------------- pro:2pointGroupsUnordered
-# atlas graphs G1065 and G1104 (7 vertices): buildable, but the engine's
-# relators along the order of lem:ChooseEdge are not all commutators, raw or
-# simplified; one Tietze move each (relator times a conjugate of another) makes them so
+# atlas graphs G1065 and G1104 (7 vertices): buildable; the engine's relators
+# along the order of lem:ChooseEdge were not all commutators, raw or simplified,
+# until it took the stable letters of the proof of pro:2pointGroupsUnordered
 G1065 = [(0, 1), (0, 2), (0, 3), (0, 4), (0, 5), (1, 2), (1, 5), (1, 6), (2, 3), (2, 6), (4, 5),
          (4, 6), (5, 6)]
 G1104 = [(0, 1), (0, 5), (0, 6), (1, 3), (1, 4), (2, 3), (2, 4), (2, 5), (2, 6), (3, 4), (3, 6),
@@ -154,35 +154,47 @@ G1104 = [(0, 1), (0, 5), (0, 6), (1, 3), (1, 4), (2, 3), (2, 4), (2, 5), (2, 6),
 
 
 @pytest.mark.parametrize("ends", [G1065, G1104], ids=["G1065", "G1104"])
-def test_two_point_check_finds_commutator_relators_by_tietze_moves(ends):
+def test_engine_relators_are_commutators_of_motions_along_disjoint_cycles(ends):
     G = _graph(7, ends)
     assert is_buildable(G)
     c = two_point_check(G)
-    assert not c.commutators_raw and not c.commutators_simplified
-    assert c.commutators_tietze and c.commutator_relators and c.disjoint_cycles
+    assert c.commutators_raw and not c.commutators_tietze and c.disjoint_cycles
     C = c.commutator_presentation
+    assert C.num_relators > 0 and all_commutators(C)
     assert C.num_generators == c.generators == c.induction == c.rank_h1 == 9 - (ends == G1104)
-    assert all_commutators(C) and C.num_relators > 0
+    assert any("as in the proof of pro:2pointGroupsUnordered" in line for line in C.trace)
     # the same group as the cube complex's (independent of the engine)
     Q = braid_group(G, 2, method="cube")
     assert C.abelian_invariants() == Q.abelian_invariants() == [0] * C.num_generators
     assert C.count_homomorphisms("S3") == Q.count_homomorphisms("S3")
 
 
+# 9 vertices, 16 edges, buildable
+G9 = [(0, 2), (0, 6), (0, 8), (0, 3), (1, 2), (1, 7), (1, 4), (2, 6), (2, 3), (3, 8), (3, 7),
+      (5, 6), (5, 8), (5, 7), (6, 7), (7, 8)]
+# the engine's raw relators of B_2(G9) before it took the proof's stable letters:
+# one needs two Tietze moves (the first only shortens it from 18 letters to 14)
+G9_OLD_RELATORS = [
+    "g4*g1^-1*g5*g4^-1*g6*g3^-1*g5^-1*g1*g3*g6^-1", "g5*g6*g7*g1^-1*g6^-1*g5^-1*g1*g7^-1",
+    "g4*g1^-1*g8*g3*g1*g4^-1*g3^-1*g8^-1", "g5^-1*g1*g7^-1*g5*g9*g7*g1^-1*g9^-1",
+    "g8*g5^-1*g1*g7^-1*g5*g9*g7*g1^-1*g6^-1*g8^-1*g6*g9^-1",
+    "g3^-1*g1^-1*g5*g3*g10*g5^-1*g1*g10^-1",
+    "g6^-1*g8*g6*g1*g7^-1*g10*g4^-1*g5^-1*g7*g1^-1*g5*g3*g4*g1^-1*g3^-1*g8^-1*g1*g10^-1"]
+
+
 def test_commutator_tietze_goes_on_from_shorter_products():
-    # 9 vertices, 16 edges, buildable: one relator needs two moves (the first only
-    # shortens it from 18 letters to 14)
-    ends = [(0, 2), (0, 6), (0, 8), (0, 3), (1, 2), (1, 7), (1, 4), (2, 6), (2, 3), (3, 8), (3, 7),
-            (5, 6), (5, 8), (5, 7), (6, 7), (7, 8)]
-    G = _graph(9, ends)
-    c = two_point_check(G)
-    assert not c.commutators_raw and not c.commutators_simplified
-    assert c.commutators_tietze and c.disjoint_cycles
-    C = c.commutator_presentation
-    assert C.num_generators == c.induction == 10 and C.num_relators == 7 and all_commutators(C)
-    Q = braid_group(G, 2, method="cube")
-    assert C.abelian_invariants() == Q.abelian_invariants() == [0] * 10
-    assert C.count_homomorphisms("S3") == Q.count_homomorphisms("S3") == 1041318
+    Q = braid_group(_graph(9, G9), 2, method="cube")
+    assert Q.abelian_invariants() == [0] * 10 and Q.count_homomorphisms("S3") == 1041318
+    P = Presentation([f"g{i}" for i in range(1, 11)], G9_OLD_RELATORS)
+    assert not all_commutators(P) and not all_commutators(P.simplified())
+    C = commutator_tietze(P)
+    assert C.num_generators == 10 and C.num_relators == 7 and all_commutators(C)
+    assert C.abelian_invariants() == [0] * 10 and C.count_homomorphisms("S3") == 1041318
+    assert commutator_tietze(P, rounds=1) is None  # one round is not enough
+    # the engine's own relators are commutators now
+    c = two_point_check(_graph(9, G9))
+    assert c.commutators_raw and c.disjoint_cycles and c.generators == c.induction == 10
+    assert c.presentation.count_homomorphisms("S3") == 1041318
 
 
 def test_commutator_tietze_is_a_consequence_and_keeps_motions():
