@@ -205,11 +205,16 @@ def _make_session(options: Options, out=None):
 
 
 def _read_source(path: str) -> str:
-    if path == "-":
-        return sys.stdin.read() if sys.stdin is not None else ""
-    # utf-8-sig: a byte order mark (Windows editors write one) is not a character of the script
-    with open(path, encoding="utf-8-sig") as f:
-        return f.read()
+    """The script in file ``path`` (``-``: standard input); not UTF-8 text is a
+    BraidlangError at its line and column (:mod:`braidlang.script_text`)."""
+    from . import script_text
+
+    if path != "-":
+        return script_text.read(path)
+    if sys.stdin is None:
+        return ""
+    buffer = getattr(sys.stdin, "buffer", None)  # the bytes: a locale's decoder would hide bad ones
+    return script_text.decode(buffer.read(), "<stdin>", "input") if buffer is not None else sys.stdin.read()
 
 
 def run_jobs(options: Options, session=None) -> int:
@@ -236,8 +241,11 @@ def _run_jobs(options: Options, watch, session) -> int:
         if kind == "file":
             try:
                 source = _read_source(arg)
-            except (OSError, UnicodeDecodeError) as e:
-                print(f"{arg}: error: cannot read: {getattr(e, 'strerror', None) or e}", file=sys.stderr)
+            except OSError as e:
+                print(f"{arg}: error: cannot read: {e.strerror or e}", file=sys.stderr)
+                return 1
+            except BraidlangError as e:
+                print(e.formatted(), file=sys.stderr)
                 return 1
         else:
             source = arg
@@ -337,6 +345,7 @@ def _flush_stdout() -> None:
 
 def run_tests(paths: Sequence[str], options: Options) -> int:
     """Run transcripts; print a unified diff per failing file and a summary line each."""
+    from .errors import BraidlangError
     from .transcript import TranscriptFormatError, run_transcript, transcript_files
 
     status = 0
@@ -349,6 +358,10 @@ def run_tests(paths: Sequence[str], options: Options) -> int:
             result = run_transcript(path, **options.session_options)
         except OSError as e:
             print(f"{path}: error: cannot read: {e.strerror or e}", file=sys.stderr)
+            status = 1
+            continue
+        except BraidlangError as e:  # not UTF-8 text: where (script_text)
+            print(e.formatted(), file=sys.stderr)
             status = 1
             continue
         except TranscriptFormatError as e:

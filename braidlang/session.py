@@ -19,6 +19,7 @@ import time
 from pathlib import Path
 from typing import Any, Callable, Iterable
 
+from . import script_text
 from .errors import BraidlangError
 from .language import ast as A
 from .language.evaluator import Interpreter, LanguageError
@@ -274,11 +275,9 @@ class Session:
         self._check_file_access("Read")
         p = self._resolve(path)
         try:
-            text = p.read_text(encoding="utf-8-sig")  # a byte order mark is no character
+            text = script_text.read(p, path)  # not UTF-8: an error at its line and column there
         except OSError as e:
             raise LanguageError(f"cannot read {path!r}: {e.strerror or e}") from None
-        except UnicodeDecodeError:
-            raise LanguageError(f"cannot read {path!r}: it is not UTF-8 text") from None
         if len(self._reading) > 50:
             raise LanguageError("Read is nested too deeply (does a file read itself?)")
         name = path

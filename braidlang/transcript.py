@@ -36,6 +36,7 @@ import os
 import sys
 from dataclasses import dataclass, field
 
+from . import script_text
 from .repl import InterruptWatch, OutputTracker, evaluate, is_quit, quit_requested
 
 PROMPT_MARK = "brd>"
@@ -270,8 +271,7 @@ def run_transcript(path: str, *, deadline: float | None = None, steps: int | Non
     bound the whole transcript (:func:`run_transcript_text`'s ``deadline`` and
     ``max_steps``).
     """
-    with open(path, encoding="utf-8") as f:
-        text = f.read()
+    text = script_text.read(path)
     session, _ = capture_session(path, **session_options)
     return run_transcript_text(text, path, session, file_positions=True, deadline=deadline,
                                max_steps=steps)

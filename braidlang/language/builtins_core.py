@@ -1191,8 +1191,8 @@ def _test(interp, path, *opts):
         path = str(found)
     try:
         return bool(transcript.test_builtin(interp.session, path))
-    except (OSError, UnicodeDecodeError) as e:
-        raise LanguageError(f"cannot read {path!r}: {getattr(e, 'strerror', None) or e}") from None
+    except OSError as e:
+        raise LanguageError(f"cannot read {path!r}: {e.strerror or e}") from None
     except transcript.TranscriptFormatError as e:
         raise LanguageError(f"{path!r} has {e}") from None
 
