@@ -439,8 +439,10 @@ def _utf8_lines(stdin: IO[str], name: str, bad: list[str]) -> Iterable[str]:
         m = _NOT_UTF8.search(line)
         if m:
             byte = ord(m.group(0)) - 0xDC00
-            bad.append(f"{name}:{lineno}:{m.start() + 1}: error: the input is not UTF-8 text "
-                       f"(byte 0x{byte:02x}); the lines from here on were not read")
+            shown = _NOT_UTF8.sub("\ufffd", line).rstrip("\r\n")  # with a caret, as any error
+            bad.append(BraidlangError(f"the input is not UTF-8 text (byte 0x{byte:02x}); the lines "
+                                      "from here on were not read", file=name, line=lineno,
+                                      column=m.start() + 1, source_line=shown).formatted())
             return
         yield line
 

@@ -122,7 +122,9 @@ def test_pipe_mode_names_the_line_that_is_not_utf8():
     assert status == 1
     assert out == "1\n"  # the lines before it ran
     assert err == ("<stdin>:3:10: error: the input is not UTF-8 text (byte 0xe9); "
-                   "the lines from here on were not read\n")
+                   "the lines from here on were not read\n"
+                   's := "caf\ufffd";\n'
+                   "         ^\n")
 
 
 def test_pipe_mode_does_not_run_the_entry_cut_short():
