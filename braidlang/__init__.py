@@ -22,6 +22,7 @@ _EXPORTS = {
     "Word": "words", "Presentation": "presentation", "Generator": "presentation",
     "plan_motion": "planning", "PlanningError": "planning",
     "makespan_lower_bound": "planning", "Schedule": "schedule",  # m.schedule() makes one
+    "ScheduleError": "schedule",
     "is_null_homotopic": "homotopy", "are_homotopic": "homotopy", "normal_form": "homotopy",
     "braid_group": "groups", "pure_braid_group": "groups", "BraidGroupError": "groups",
     "PresentationError": "presentation", "UndecidedError": "word_problem",

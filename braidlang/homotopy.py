@@ -26,7 +26,7 @@ from numbers import Integral
 from typing import Sequence
 
 from .english import configuration
-from .graph import Graph
+from .graph import Graph, require_graph
 from .motion import Motion, MotionError
 
 
@@ -144,8 +144,10 @@ def normal_form(graph: Graph, word: Sequence[int]) -> tuple[int, ...]:
     >>> normal_form(C, [3, 1, -3])    # edges 2 and 0 are disjoint: they commute
     (1,)
     """
+    m = require_graph(graph, "normal_form").num_edges
+    if isinstance(word, (str, bytes)):  # its characters are no letters
+        raise TypeError(f"normal_form takes a word (a sequence of letters +-(k+1)), not {type(word).__name__}")
     word = tuple(word)
-    m = graph.num_edges
     bad = next((x for x in word if isinstance(x, bool) or not isinstance(x, Integral)
                 or x == 0 or abs(x) > m), None) if word else None
     if bad is not None:

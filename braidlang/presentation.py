@@ -255,14 +255,16 @@ class Presentation:
                                         f"in the language, {py} in Python) to rewrite")
             raise PresentationError("this presentation has no rewriter: its builder did not "
                                     "supply one")
-        if not getattr(loop, "is_loop", False):
+        from .motion import Motion
+        if not isinstance(loop, Motion):  # a Graph has an is_loop too (of an edge)
+            raise TypeError(f"rewrite takes a loop (a Motion), not {type(loop).__name__}")
+        if not loop.is_loop:
             raise PresentationError(f"{loop!r} is not a loop")
-        if self.graph is not None and hasattr(loop, "ordered") and loop.ordered != self.ordered:
+        if self.graph is not None and loop.ordered != self.ordered:
             if self.ordered:  # an unordered loop may permute the robots: no loop of OD(G, n)
                 raise PresentationError("the loop is unordered, but this is a pure braid group "
                                         "(ordered robots): give an ordered loop")
             # an ordered loop is a loop of unordered robots too (its image in B_n)
-            from .motion import Motion
             loop = Motion(loop.graph, loop.start_idx, loop.word, check=False)
         if self.graph is not None and loop.graph != self.graph:
             parent = _subdivided(self.graph)

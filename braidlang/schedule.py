@@ -45,7 +45,29 @@ class Schedule:
 
     __slots__ = ("motion", "rounds", "_positions")
 
-    def __init__(self, motion: Motion, positions: list[list[int]]):
+    def __init__(self, motion: Motion, positions: list[list[int]], *, check: bool = True):
+        """``positions[i]`` lists the places in ``motion.word`` of round i + 1's
+        steps.  With ``check`` (the default) they must be a schedule of the
+        motion, else :class:`ScheduleError`: every step in one round, the steps
+        of a round along edges with pairwise disjoint closures, and a step after
+        every earlier step whose edge shares an end with its edge (so the
+        rounds, run one after the other, are a motion homotopic to this one).
+
+        >>> from braidlang.graph import Graph
+        >>> m = Motion.from_configs(Graph.segment("a", "b", "c"), [["a"], ["b"], ["c"]])
+        >>> Schedule(m, [[0], [1]]).makespan
+        2
+        >>> Schedule(m, [[0, 1]])
+        Traceback (most recent call last):
+        ...
+        braidlang.schedule.ScheduleError: round 1 moves along edges 0 and 1, which share the vertex b
+        """
+        if not isinstance(motion, Motion):
+            raise TypeError(f"a schedule is of a motion, not of {type(motion).__name__}")
+        positions = [list(rnd) for rnd in positions]
+        if check:
+            _check_rounds(motion, positions)
+            positions = [sorted(rnd) for rnd in positions]  # in the order the motion takes them
         self.motion = motion
         # positions[i]: the places in motion.word of round i + 1's steps; the
         # letters keep the direction a loop edge is run in, which steps() drops
@@ -148,4 +170,42 @@ def schedule(motion: Motion) -> Schedule:
         if r > len(rounds):
             rounds.append([])
         rounds[r - 1].append(j)
-    return Schedule(motion, rounds)
+    return Schedule(motion, rounds, check=False)  # a schedule by construction
+
+
+class ScheduleError(ValueError):
+    """Rounds that are not a schedule of the motion (:class:`Schedule`)."""
+
+
+def _check_rounds(motion: Motion, positions: list[list[int]]) -> None:
+    """ScheduleError unless ``positions`` is a schedule of ``motion`` (see Schedule)."""
+    g, word = motion.graph, motion.word
+    round_of: dict[int, int] = {}
+    for r, rnd in enumerate(positions):
+        for j in rnd:
+            if isinstance(j, bool) or not isinstance(j, int) or not 0 <= j < len(word):
+                raise ScheduleError(f"round {r + 1} has {j!r}, not a step of the motion: its steps "
+                                    f"are 0..{len(word) - 1}" if word else
+                                    f"round {r + 1} has {j!r}, but the motion has no steps")
+            if j in round_of:
+                raise ScheduleError(f"step {j} is twice in round {r + 1}" if round_of[j] == r else
+                                    f"step {j} is in round {round_of[j] + 1} and in round {r + 1}")
+            round_of[j] = r
+    missing = [j for j in range(len(word)) if j not in round_of]
+    if missing:
+        raise ScheduleError(f"step {missing[0]} is in no round ({counted(len(missing), 'step')} missing)")
+    last: dict[int, tuple[int, int]] = {}  # vertex -> (round, step) of the latest step at it
+    for j, x in enumerate(word):
+        e = abs(x) - 1
+        r = round_of[j]
+        for v in set(g.ends[e]):
+            if v in last:
+                r0, j0 = last[v]
+                if r0 == r:
+                    raise ScheduleError(f"round {r + 1} moves along edges {abs(word[j0]) - 1} and {e}, "
+                                        f"which share the vertex {g.name(v)}")
+                if r0 > r:
+                    raise ScheduleError(f"step {j} (edge {e}) is in round {r + 1}, before step {j0} "
+                                        f"(edge {abs(word[j0]) - 1}, round {r0 + 1}), which it must "
+                                        f"follow: their edges share the vertex {g.name(v)}")
+            last[v] = (r, j)

@@ -272,3 +272,68 @@ def test_language_schedule_makespan_and_floor():
         s.run("Schedule(3);")
     with pytest.raises(BraidlangError, match="ordered.*must be true or false"):
         s.run('MakespanLowerBound(G, ["1"], ["2"], 1);')
+
+
+# ------------------------------------------ Schedule(m, rounds) given by hand
+def _pairwise_ok(m, round_of):
+    """The independent rule, over all pairs: two steps whose edges share an end
+    keep their order in strictly increasing rounds."""
+    ends = [set(m.graph.ends[abs(x) - 1]) for x in m.word]
+    return all(round_of[i] < round_of[j] for j in range(len(ends)) for i in range(j)
+               if ends[i] & ends[j])
+
+
+@settings(max_examples=150, deadline=None)
+@given(seed=st.integers(0, 10**6), nv=st.integers(2, 8), robots=st.integers(1, 4),
+       steps=st.integers(1, 14), ordered=st.booleans(), rounds=st.integers(1, 14))
+def test_rounds_given_by_hand_are_accepted_exactly_when_they_are_a_schedule(
+        seed, nv, robots, steps, ordered, rounds):
+    from braidlang.schedule import Schedule, ScheduleError
+    G = random_multigraph(nv, nv + 2, seed=seed)
+    rng = random.Random(seed)
+    m = Motion.random_walk(G, rng.sample(range(nv), min(robots, nv)), steps, seed=seed,
+                           ordered=ordered)
+    if not len(m):  # the robots fill the graph: no step to schedule
+        assert Schedule(m, []).makespan == 0
+        return
+    if rng.random() < 0.3:  # near the packed schedule: shift one step a round later
+        round_of = {j: r for r, rnd in enumerate(schedule(m)._positions) for j in rnd}
+        j = rng.randrange(len(m))
+        round_of[j] += 1
+    else:
+        round_of = {j: rng.randrange(rounds) for j in range(len(m))}
+    positions = [[j for j in range(len(m)) if round_of[j] == r] for r in range(max(round_of.values()) + 1)]
+    positions = [rnd for rnd in positions if rnd]  # no empty rounds
+    rank = {r: i for i, r in enumerate(sorted(set(round_of.values())))}
+    round_of = {j: rank[r] for j, r in round_of.items()}
+    for rnd in positions:
+        rng.shuffle(rnd)  # the order inside a round is no matter
+    if _pairwise_ok(m, round_of):
+        S = Schedule(m, positions)
+        assert S.makespan == len(positions) >= schedule(m).makespan
+        flat = Motion(G, m.start_idx, S.to_motion().word, ordered)  # a valid motion
+        assert flat.end_idx == m.end_idx and are_homotopic(flat, m)
+        for rnd in S.rounds:  # each round a cube: pairwise disjoint closures
+            closures = [set(G.ends[k]) for _, _, _, k in rnd]
+            assert all(not (a & b) for a, b in itertools.combinations(closures, 2))
+    else:
+        with pytest.raises(ScheduleError):
+            Schedule(m, positions)
+
+
+def test_rounds_given_by_hand_say_what_is_wrong():
+    from braidlang.schedule import Schedule, ScheduleError
+    m = plan_motion(path_graph(6), ["1", "2"], ["5", "6"])
+    good = schedule(m)._positions
+    assert Schedule(m, good).rounds == schedule(m).rounds
+    for positions, said in [([list(range(len(m)))], "round 1 moves along edges 1 and 2, which share the vertex 3"),
+                            ([[0], [1]], "step 2 is in no round (6 steps missing)"),
+                            ([[0, 0]], "step 0 is twice in round 1"),
+                            ([["x"]], "round 1 has 'x', not a step of the motion: its steps are 0..7"),
+                            ([[j] for j in reversed(range(len(m)))], "step 1 (edge 2) is in round 7, before "
+                             "step 0 (edge 1, round 8), which it must follow: their edges share the vertex 3")]:
+        with pytest.raises(ScheduleError) as e:
+            Schedule(m, positions)
+        assert str(e.value) == said
+    with pytest.raises(TypeError, match="a schedule is of a motion, not of list"):
+        Schedule([], [])
