@@ -29,6 +29,7 @@ round 2: robot at b moves along edge 1 to c
 """
 from __future__ import annotations
 
+from numbers import Integral
 from typing import Iterator
 
 from .english import configuration, counted
@@ -182,7 +183,11 @@ def _check_rounds(motion: Motion, positions: list[list[int]]) -> None:
     g, word = motion.graph, motion.word
     round_of: dict[int, int] = {}
     for r, rnd in enumerate(positions):
-        for j in rnd:
+        if not rnd:  # Display would show a round with nothing in it
+            raise ScheduleError(f"round {r + 1} moves no robot")
+        for i, j in enumerate(rnd):
+            if isinstance(j, Integral) and not isinstance(j, bool):
+                rnd[i] = j = int(j)  # numpy's integers too
             if isinstance(j, bool) or not isinstance(j, int) or not 0 <= j < len(word):
                 raise ScheduleError(f"round {r + 1} has {j!r}, not a step of the motion: its steps "
                                     f"are 0..{len(word) - 1}" if word else

@@ -329,11 +329,14 @@ def test_rounds_given_by_hand_say_what_is_wrong():
     for positions, said in [([list(range(len(m)))], "round 1 moves along edges 1 and 2, which share the vertex 3"),
                             ([[0], [1]], "step 2 is in no round (6 steps missing)"),
                             ([[0, 0]], "step 0 is twice in round 1"),
+                            ([good[0], []] + good[1:], "round 2 moves no robot"),
                             ([["x"]], "round 1 has 'x', not a step of the motion: its steps are 0..7"),
                             ([[j] for j in reversed(range(len(m)))], "step 1 (edge 2) is in round 7, before "
                              "step 0 (edge 1, round 8), which it must follow: their edges share the vertex 3")]:
         with pytest.raises(ScheduleError) as e:
             Schedule(m, positions)
         assert str(e.value) == said
+    import numpy as np
+    assert Schedule(m, [np.array(rnd) for rnd in good]).rounds == schedule(m).rounds
     with pytest.raises(TypeError, match="a schedule is of a motion, not of list"):
         Schedule([], [])
