@@ -815,9 +815,9 @@ class SplitSub(Sub):
             # valid motion (it only commutes steps of different robots on disjoint
             # edges and cancels x ... x^-1 across such steps); it keeps the loops
             # short as the recursion nests tree paths (and the walks below cheap)
-            from .homotopy import Pile
+            from .homotopy import shortened
             G = engine.graph
-            self.gens = [Pile(G).extend(w).normal_form() if len(w) > 8 else w for w in self.gens]
+            self.gens = [shortened(G, w) for w in self.gens]
             self.gstruct = [None] * len(self.gens)
         self.info["gens_only"] = gens_only
         if gens_only:
@@ -895,9 +895,9 @@ class SplitSub(Sub):
         back = pu + rho + inverse_word(self._xpath(X, _insert(Y.base, self.v)))
         mid = pu + (e + 1,) + inverse_word(rho) + inverse_word(pu)
         w = reduce_word(mid)
-        if self.engine.normalize and len(w) > 8:
-            from .homotopy import Pile
-            w = Pile(self.engine.graph).extend(w).normal_form()
+        from .homotopy import SHORT_LOOP, shortened
+        if self.engine.normalize and len(w) > SHORT_LOOP:
+            w = shortened(self.engine.graph, w)
         else:
             self.gstruct[i] = (X, X, mid)
         self.gens[i] = w
@@ -1164,14 +1164,14 @@ class SplitSub(Sub):
         e, u, v = self.e, self.u, self.v
         where = ", ".join(names[w] for w in Y.base)
         kind = self.kindname
-        if len(word) > 8 and kind == "pro:AddHangingEdgeUnordered" and self.k == 2:
+        if kind == "pro:AddHangingEdgeUnordered" and self.k == 2:
             # the edges named are those of the loop the user gets: braid_group
             # takes this RAAG normal form (homotopic; it can drop an edge used
             # there and back).  Who ends where and each robot's net crossings
             # of e do not change under it, so the cycles' texts need no normal
             # form (taking it for them too made B_6(wheel(10)) ~25% slower)
-            from .homotopy import Pile
-            word = Pile(g).extend(word).normal_form()
+            from .homotopy import shortened
+            word = shortened(g, word)
         moved, permuted, used, net = _loop_facts(g, self.base, word, e)
         if kind == "pro:CreateCyclesUnordered":
             if self.k == 1 or not Y.base:
@@ -1328,10 +1328,9 @@ class Engine:
         key = id(s)
         got = self._short.get(key)
         if got is None or got[0] is not s:
-            from .homotopy import Pile
+            from .homotopy import shortened
             G = self.graph
-            got = self._short[key] = (s, [Pile(G).extend(w).normal_form() if len(w) > 8 else w
-                                          for w in s.gens])
+            got = self._short[key] = (s, [shortened(G, w) for w in s.gens])
         return got[1]
 
     def normal_gen(self, s, j: int) -> Word:

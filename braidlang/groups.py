@@ -39,7 +39,7 @@ from typing import Iterable, Sequence
 
 from .engine import Engine, Product, SplitSub, default_order, engine_for
 from .graph import Graph, require_graph
-from .homotopy import Pile
+from .homotopy import SHORT_LOOP, shortened
 from .motion import Motion, normalize_config
 from .narration import NarratedGenerator
 from .presentation import Generator, Presentation
@@ -203,14 +203,10 @@ def _engine_presentation(H: Graph, n: int, order, ubase, simplify_factors: bool,
                 gens.append(Generator(f"g{i + 1}", Motion.trusted(H, start, got[2]), d))
                 continue
             word = w
-        if len(word) > 8:
-            # the RAAG normal form: a homotopic loop that is still a valid motion
-            # (it commutes steps of different robots on disjoint edges and
-            # cancels x ... x^-1 across them), often several times shorter than
-            # the nested tree paths of the recursion
+        if len(word) > SHORT_LOOP:  # its normal form (shortened), memoized per start
             key = (start, word)
             if key not in nf:
-                nf[key] = Pile(H).extend(word).normal_form()
+                nf[key] = shortened(H, word)
             word = nf[key]
         word = tuple(word)
         if not conj:
@@ -294,8 +290,7 @@ def _ordered_presentation(H: Graph, n: int, order, pos, simplify_factors: bool,
     gens = []
     for i, (w, d) in enumerate(zip(top.gens, top.descs)):
         word = inv + tuple(w) + conj if conj else tuple(w)
-        if len(word) > 8:  # RAAG normal form: homotopic, valid, shorter (as for B_n)
-            word = Pile(H).extend(word).normal_form()
+        word = shortened(H, word)  # homotopic, valid, shorter (as for B_n)
         gens.append(Generator(f"g{i + 1}", Motion.trusted(H, spos, tuple(word), ordered=True), d))
 
     trace = notes + [f"OD(G, {n}) has {ncomp} component{'s' if ncomp != 1 else ''}; "

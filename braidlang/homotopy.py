@@ -136,6 +136,27 @@ class Pile:
         return tuple(out)
 
 
+SHORT_LOOP = 8  # a loop of at most this many letters is kept as it is (shortened)
+
+
+def shortened(graph: Graph, word: Sequence[int]) -> Sequence[int]:
+    """``word`` in RAAG normal form when it has more than ``SHORT_LOOP``
+    letters, else ``word`` itself.  The normal form of a loop is a homotopic
+    loop that is still a valid motion (it commutes steps of different robots on
+    disjoint edges and cancels x ... x^-1 across them, MATH.md 6), often several
+    times shorter than the nested tree paths of the engine's recursion; the
+    engine, braid_group and the engine's descriptions of the loops the user gets
+    must agree on when it is taken.
+
+    >>> from braidlang.families import cycle
+    >>> shortened(cycle(4), [3, 1, -3])            # short: kept
+    [3, 1, -3]
+    >>> shortened(cycle(4), [3, 1, -3] * 3)        # edges 2 and 0 commute
+    (1, 1, 1)
+    """
+    return Pile(graph).extend(word).normal_form() if len(word) > SHORT_LOOP else word
+
+
 def normal_form(graph: Graph, word: Sequence[int]) -> tuple[int, ...]:
     """The normal form in A(G) of an edge word (letters +-(k+1)).
 
