@@ -18,7 +18,7 @@ from typing import Callable
 
 from ..errors import BraidlangError
 from .evaluator import LanguageError
-from .values import (CONSTANTS, HOLE, NO_VALUE, Builtin, Closure, Fail, GroupWord, InfoClass,
+from .values import (HOLE, NO_VALUE, Builtin, Closure, Fail, GroupWord, InfoClass,
                      RandomSource, Range, Record, display_string, less, print_string, sort_key,
                      type_name, view)
 
@@ -1763,8 +1763,9 @@ def _declareinfoclass(interp, name):
     name = want_str(name, "DeclareInfoClass's argument")
     if not name.isidentifier() or not name.isascii():
         raise LanguageError(f"{name!r} is not a name")
-    if name in interp.builtins or name in CONSTANTS:
-        raise LanguageError(f"'{name}' is a builtin name; choose another name")
+    why = interp.read_only_global(name)  # the names an assignment may not take
+    if why is not None:
+        raise LanguageError(why)
     if not isinstance(interp.globals.get(name), InfoClass):  # declaring twice keeps the class
         interp.globals[name] = InfoClass(name)
     return NO_VALUE
@@ -1806,7 +1807,7 @@ def _info(interp, c, level, *args):
     level = want_int(level, "Info's second argument")
     if level < 1:
         raise LanguageError(f"an Info level must be >= 1, not {level}")
-    if _info_levels(interp).get(c.name, c.default) >= level:
+    if _infolevel(interp, c) >= level:
         interp.session.write("#I  " + "".join(print_string(a) for a in args) + "\n")
     return NO_VALUE
 

@@ -268,19 +268,27 @@ class Interpreter:
                 f.vars[name] = v
                 return
             f = f.parent
+        why = self.read_only_global(name)
+        if why is not None:
+            raise self.error(node, why)
+        self.globals[name] = v
+
+    def read_only_global(self, name: str) -> str | None:
+        """Why a global variable cannot be given the name ``name`` (a builtin,
+        a constant or a standard-library function), or None."""
         if name in self.builtins:
-            raise self.error(node, f"'{name}' is a builtin function and cannot be assigned; choose another name")
+            return f"'{name}' is a builtin function and cannot be assigned; choose another name"
         if name in CONSTANTS:
-            raise self.error(node, f"'{name}' is a constant and cannot be assigned; choose another name")
+            return f"'{name}' is a constant and cannot be assigned; choose another name"
         idx = self._stdlib_index
         owner = self.stdlib_owner(name) if idx is None or name in idx else None
         if owner is not None:
             # as GAP's read-only library globals: the stdlib's own calls
             # (Triod() calls Star) must not meet the user's value, and loading
             # the stdlib later must not overwrite it
-            raise self.error(node, f"'{name}' is a standard-library function ({owner}) and cannot "
-                                   f"be assigned; choose another name")
-        self.globals[name] = v
+            return (f"'{name}' is a standard-library function ({owner}) and cannot be assigned; "
+                    "choose another name")
+        return None
 
     def stdlib_owner(self, name: str) -> str | None:
         """The stdlib file (its name) defining ``name`` when a user's
