@@ -27,7 +27,7 @@ from xml.sax.saxutils import escape
 
 from .draw import (HIGHLIGHT, INK, Circle, Curve, Frame, Raw, Scene, Text, _pil, check_pixels, fmt, frame_for,
                    graph_scene, item_svg, paint, path_d, place, robot_colour, robot_items, supersampling,
-                   to_svg, unique_prefix, write)
+                   to_svg, unique_prefix, wrap_words, write)
 from .english import counted, renumber_edges
 from .layout import Cubic, bezier_point, is_straight, layout
 from .motion import Motion
@@ -590,20 +590,10 @@ def strip(motion: Motion, path: str | Path | None = None, **kw) -> str:
 
 # -------------------------------------------------------- generator sheet
 def _wrap(text: str, width: int) -> list[str]:
-    words, lines, cur = text.split(), [], ""
-    for w in words:
-        if cur and len(cur) + 1 + len(w) > width:
-            lines.append(cur)
-            cur = w
-        else:
-            cur = f"{cur} {w}" if cur else w
-    if cur:
-        lines.append(cur)
-    return lines
+    words = text.split()
+    return wrap_words(words, width) if words else []
 
 
-# a number may be followed by "backwards" (a loop edge run against its direction,
-# as narration writes "(edges 3 backwards, 0, 1)"): the numbers after it count too
 def _cut(lines: list[str], keep: int) -> list[str]:
     """The first ``keep`` lines; the last of them ends in an ellipsis when
     lines were left out, so a cut description does not read as complete."""

@@ -177,16 +177,25 @@ def wrap_title(title: str, width: float, size: float = TITLE_SIZE) -> list[str]:
     ['the braid group of', 'the triod']
     """
     per = max(8, int((width - 16) / (0.6 * size)))
+    return [line for para in str(title).split("\n") for line in wrap_words(para.split(" "), per)]
+
+
+def wrap_words(words: Sequence[str], width: int) -> list[str]:
+    """The words joined by spaces into lines of at most ``width`` characters,
+    greedily; a longer word stays whole on its own line ([""] for no words).
+
+    >>> wrap_words(["robots", "swap", "at", "v"], 10)
+    ['robots', 'swap at v']
+    """
     lines: list[str] = []
-    for para in str(title).split("\n"):
-        cur = ""
-        for word in para.split(" "):
-            if cur and len(cur) + 1 + len(word) > per:
-                lines.append(cur)
-                cur = word
-            else:
-                cur = f"{cur} {word}" if cur else word
-        lines.append(cur)
+    cur = ""
+    for word in words:
+        if cur and len(cur) + 1 + len(word) > width:
+            lines.append(cur)
+            cur = word
+        else:
+            cur = f"{cur} {word}" if cur else word
+    lines.append(cur)
     return lines
 
 

@@ -625,12 +625,10 @@ def _spread_in_gap(angles: list[float], count: int) -> list[float]:
     """``count`` directions spread evenly inside the largest angular gap."""
     if not angles:
         return [math.pi / 2 + 2 * math.pi * t / count for t in range(count)] if count > 1 else [-math.pi / 2]
-    a = sorted(x % (2 * math.pi) for x in angles)
     best, start = -1.0, 0.0
-    for i in range(len(a)):
-        nxt = a[i + 1] if i + 1 < len(a) else a[0] + 2 * math.pi
-        if nxt - a[i] > best + 1e-9:
-            best, start = nxt - a[i], a[i]
+    for width, a in _gaps(angles):  # the first of the widest
+        if width > best + 1e-9:
+            best, start = width, a
     return [start + best * (t + 1) / (count + 1) for t in range(count)]
 
 
