@@ -562,7 +562,8 @@ def two_point_check(G: Graph) -> TwoPointCheck:
     C = next((Q for Q in (P, T, S) if Q is not None and all_commutators(Q)), None)
     disjoint = None
     if C is not None and all(C.motion(i) is not None for i in range(C.num_generators)):
-        disjoint = all(_disjoint_cycles_commutator(C, r) for r in C.relators)
+        chains = [_net_chain(C, i) for i in range(C.num_generators)]  # once, for every relator
+        disjoint = all(_disjoint_cycles_commutator(C, r, chains) for r in C.relators)
     return TwoPointCheck(
         built=True, generators=P.num_generators, predicted=predicted_generators(H),
         induction=induction_generators(hb, H), rank_h1=sum(1 for x in inv if x == 0),
@@ -603,29 +604,23 @@ def _generator_kind(P, i: int) -> str:
     if any(d != 2 for d in deg.values()):
         return "other"
     # 2-regular: one cycle iff connected
-    start = ends[next(iter(c))][0]
-    seen, todo = {start}, [start]
-    while todo:
-        x = todo.pop()
-        for k in c:
-            a, b = ends[k]
-            for y in ((b,) if a == x else ()) + ((a,) if b == x else ()):
-                if y not in seen:
-                    seen.add(y)
-                    todo.append(y)
-    return "cycle run" if seen == set(deg) else "other"
+    M = nx.MultiGraph()
+    M.add_edges_from(ends[k] for k in c)
+    return "cycle run" if nx.is_connected(M) else "other"
 
 
-def _disjoint_cycles_commutator(P, relator) -> bool:
+def _disjoint_cycles_commutator(P, relator, chains: list[dict[int, int]] | None = None) -> bool:
     """Whether ``relator`` (a word of P) is, up to cyclic permutation, a
     commutator [X, Y] (a Wicks form ``A B C A^-1 B^-1 C^-1`` read as
     [AB, CA^-1], or [A, B], [B, C], [A, C] when the third part is empty) whose
     loops X and Y move the robots along vertex-disjoint nonzero cycles: the net
-    edge counts of both robots' paths, their images in H_1(G)."""
+    edge counts of both robots' paths, their images in H_1(G) (``chains``:
+    each generator's, :func:`_net_chain`; computed when not given)."""
     from .words import cyclic_reduce, free_reduce
 
     g = P.graph
-    chains = [_net_chain(P, i) for i in range(P.num_generators)]
+    if chains is None:
+        chains = [_net_chain(P, i) for i in range(P.num_generators)]
 
     def support(word) -> set[int]:
         c: dict[int, int] = {}
