@@ -24,7 +24,7 @@ from numbers import Integral
 from typing import Any, Callable, Iterable, Sequence
 
 from .english import configuration, counted, listing, vertices_and_edges
-from .words import Word, cyclic_reduce, syllables
+from .words import Word, cyclic_reduce, non_integer_at, syllables
 
 FORMAT = "braidlang-presentation/1"
 
@@ -95,12 +95,9 @@ def normalize_relators(relators: Iterable, names: tuple[str, ...] | None = None)
 def _check_letters(letters: tuple) -> None:
     """A relator's letters are integers (numpy's too): int(1.5) was 1 and
     True was generator 1, silently."""
-    if all(type(x) is int for x in letters):
-        return
-    for x in letters:
-        if isinstance(x, bool) or not isinstance(x, Integral):
-            raise PresentationError(f"a relator is a list of letters +-i for generator i "
-                                    f"(or GAP-style text), not {list(letters)!r}")
+    if non_integer_at(letters) is not None:
+        raise PresentationError(f"a relator is a list of letters +-i for generator i "
+                                f"(or GAP-style text), not {list(letters)!r}")
 
 
 # cyclic reductions and fingerprints of relators seen recently: the

@@ -152,6 +152,23 @@ def default_name(i: int) -> str:
     return f"g{i + 1}"
 
 
+def non_integer_at(letters: Sequence) -> int | None:
+    """The place of the first letter that is not an integer, or None: numpy's
+    integers are integers, a bool is not (int(1.5) was 1 and True was
+    generator 1, silently).
+
+    >>> import numpy as np
+    >>> non_integer_at((1, -2, 3)), non_integer_at((1, True)), non_integer_at((1, 1.5))
+    (None, 1, 1)
+    >>> non_integer_at(tuple(np.array([1, -1])))
+
+    """
+    if all(type(x) is int for x in letters):  # the common case, checked fast
+        return None
+    return next((i for i, x in enumerate(letters)
+                 if isinstance(x, bool) or not isinstance(x, numbers.Integral)), None)
+
+
 class Word:
     """A freely reduced word in a free group.
 
@@ -175,11 +192,10 @@ class Word:
             raise TypeError(f"a Word is made from letters +-(i+1), not the text {letters!r}: "
                             "read GAP-style text with Word.parse(text, names)")
         letters = tuple(letters)
-        if not all(type(x) is int for x in letters):  # the common case, checked fast
-            for x in letters:  # int(1.5) was 1 and True was generator 1
-                if isinstance(x, bool) or not isinstance(x, numbers.Integral):
-                    raise TypeError(f"a word's letters are integers +-(i+1) for generator i, "
-                                    f"not {x!r}")
+        bad = non_integer_at(letters)
+        if bad is not None:
+            raise TypeError(f"a word's letters are integers +-(i+1) for generator i, "
+                            f"not {letters[bad]!r}")
         self.letters: tuple[int, ...] = tuple(free_reduce(int(x) for x in letters))
         self.names: tuple[str, ...] | None = tuple(names) if names is not None else None
         self._hash: int | None = None
