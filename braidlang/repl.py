@@ -437,12 +437,12 @@ def _utf8_lines(stdin: IO[str], name: str, bad: list[str]) -> Iterable[str]:
         if lineno == 1 and line.startswith("\ufeff"):
             line = line[1:]
         m = _NOT_UTF8.search(line)
-        if m:
-            byte = ord(m.group(0)) - 0xDC00
-            shown = _NOT_UTF8.sub("\ufffd", line).rstrip("\r\n")  # with a caret, as any error
-            bad.append(BraidlangError(f"the input is not UTF-8 text (byte 0x{byte:02x}); the lines "
-                                      "from here on were not read", file=name, line=lineno,
-                                      column=m.start() + 1, source_line=shown).formatted())
+        if m:  # the line's bytes again, placed and shown as a file's are (script_text)
+            from . import script_text
+            data = line.encode("utf-8", "surrogateescape")
+            pos = len(line[:m.start()].encode("utf-8"))
+            bad.append(script_text.not_utf8(data, pos, name, "input", first_line=lineno,
+                                            note="; the lines from here on were not read").formatted())
             return
         yield line
 

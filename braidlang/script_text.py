@@ -35,15 +35,18 @@ def decode(data: bytes, file: str, what: str = "file") -> str:
         raise not_utf8(data, e.start, file, what) from None
 
 
-def not_utf8(data: bytes, pos: int, file: str, what: str = "file") -> BraidlangError:
-    """The error for the byte at offset ``pos`` of ``data``."""
+def not_utf8(data: bytes, pos: int, file: str, what: str = "file", *, first_line: int = 1,
+             note: str = "") -> BraidlangError:
+    """The error for the byte at offset ``pos`` of ``data``, whose first line
+    is line ``first_line`` of ``file``; ``note`` is added to the message."""
     start = data.rfind(b"\n", 0, pos) + 1
     end = data.find(b"\n", pos)
     end = len(data) if end < 0 else end
     column = len(data[start:pos].decode("utf-8", errors="replace")) + 1
     shown = data[start:end].decode("utf-8", errors="replace").rstrip("\r")
-    return BraidlangError(f"the {what} is not UTF-8 text (byte 0x{data[pos]:02x})", file=file,
-                          line=data.count(b"\n", 0, pos) + 1, column=column, source_line=shown)
+    return BraidlangError(f"the {what} is not UTF-8 text (byte 0x{data[pos]:02x}){note}", file=file,
+                          line=first_line + data.count(b"\n", 0, pos), column=column,
+                          source_line=shown)
 
 
 def read(path: str | Path, file: str | None = None) -> str:
