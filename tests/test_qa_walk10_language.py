@@ -335,6 +335,15 @@ def test_info_classes_as_in_gap():
     assert _error("InfoWarning := 1;").message.startswith("'InfoWarning' is a constant")
 
 
+def test_declare_info_class_refuses_what_an_assignment_refuses():
+    # it checked builtins and constants by a copy of the evaluator's rule, and
+    # took a standard-library name: DeclareInfoClass("Triod") replaced Triod
+    for name, why in [("Print", "'Print' is a builtin function"), ("InfoWarning", "'InfoWarning' is a constant"),
+                      ("Triod", "'Triod' is a standard-library function (families.brd)")]:
+        assert _error(f'DeclareInfoClass("{name}");').message.startswith(f"DeclareInfoClass: {why}")
+        assert _error(f"{name} := 1;").message.startswith(why)
+
+
 def test_is_one_zero_and_is_zero():
     # GAP's names; IsOne of a braid group's word is decided by the homotopy test,
     # so every relator of a presentation is the identity (MATH.md section 6)
